@@ -1,0 +1,50 @@
+// error.h — the two ways synopsis fails.
+//
+// InputError: the user's input (a file, a flag, a request) is wrong. It is an expected outcome: the
+// front prints what() as one line on stderr and exits with code 2. The message names the file, the
+// line (and column where it helps) and what was expected: "walk.bvh:12:5: expected '{' after ROOT".
+//
+// SYNOPSIS_CHECK: an internal invariant. Failing one is a bug in synopsis, never the user's fault; it
+// throws InternalError, which the front turns into exit code 1.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+namespace synopsis {
+
+class InputError : public std::runtime_error {
+ public:
+  // A problem with no position (a missing file, a bad flag value).
+  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+  // A problem at a place in a file; line and column are 1-based, 0 leaves them out.
+  InputError(const std::string& file, long line, long column, const std::string& message)
+      : std::runtime_error(format(file, line, column, message)) {}
+
+  static std::string format(const std::string& file, long line, long column, const std::string& message) {
+    std::string s = file;
+    if (line > 0) s.append(1, ':').append(std::to_string(line));
+    if (line > 0 && column > 0) s.append(1, ':').append(std::to_string(column));
+    return s.append(": ").append(message);
+  }
+};
+
+class InternalError : public std::logic_error {
+ public:
+  explicit InternalError(const std::string& message) : std::logic_error(message) {}
+};
+
+}  // namespace synopsis
+
+namespace synopsis::detail {
+[[noreturn]] inline void check_failed(const char* file, int line, const char* condition) {
+  std::string s(file);
+  s.append(1, ':').append(std::to_string(line)).append(": check failed: ").append(condition);
+  throw InternalError(s);
+}
+}  // namespace synopsis::detail
+
+#define SYNOPSIS_CHECK(cond) \
+  do {                       \
+    if (!(cond)) ::synopsis::detail::check_failed(__FILE__, __LINE__, #cond); \
+  } while (0)
