@@ -1,0 +1,30 @@
+// bvh.h — the Biovision Hierarchy reader.
+//
+// Accepts any hierarchy and any channel order per joint: rotation order can differ joint to joint,
+// position channels may come before or after rotations and non-root joints may carry them. The
+// channels of a joint compose in the order listed: "Zrotation Yrotation Xrotation" is Rz*Ry*Rx.
+// Position channels add to the joint's OFFSET. One ROOT per file; a second one is an error.
+// Limits that keep hostile files from exhausting memory: at most kMaxJoints joints, 3 position and
+// 3 rotation channels per joint, and the declared frame count must match the data exactly.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "motion/motion.h"
+#include "motion/skeleton.h"
+
+namespace synopsis {
+
+struct BvhData {
+  Skeleton skeleton;
+  Motion motion;
+};
+
+inline constexpr int kMaxJoints = 4096;
+
+// `file` names the source in error messages. Throws InputError.
+BvhData parse_bvh(std::string_view text, const std::string& file, double scale = 1.0);
+BvhData read_bvh(const std::string& path, double scale = 1.0);
+
+}  // namespace synopsis

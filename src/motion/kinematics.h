@@ -1,0 +1,29 @@
+// kinematics.h — forward kinematics: world positions and orientations of every joint.
+//
+// World transform of joint j = world(parent) * translate(translation(f, j)) * rotate(rotation(f, j)).
+// Computed in one pass over the parents-before-children order.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "motion/motion.h"
+#include "motion/skeleton.h"
+
+namespace synopsis {
+
+struct WorldPose {
+  std::vector<Eigen::Vector3d> positions;        // per joint
+  std::vector<Eigen::Quaterniond> orientations;  // per joint: joint frame -> world
+  std::vector<Eigen::Vector3d> end_sites;        // per Skeleton::end_sites entry
+};
+
+// Fills `pose` for one frame (reusing its storage).
+void forward_kinematics(const Skeleton& skeleton, const Motion& motion, int frame, WorldPose* pose);
+WorldPose forward_kinematics(const Skeleton& skeleton, const Motion& motion, int frame);
+
+// World positions of every joint for every frame, [frame * joint_count + joint]. Parallel over frames.
+std::vector<Eigen::Vector3d> joint_positions(const Skeleton& skeleton, const Motion& motion);
+
+}  // namespace synopsis
