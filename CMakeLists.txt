@@ -71,6 +71,9 @@ synopsis_stage(motion PUBLIC synopsis_util Eigen3::Eigen)
 synopsis_stage(aspects PUBLIC synopsis_motion PRIVATE nlohmann_json::nlohmann_json)
 synopsis_stage(affinity PUBLIC synopsis_aspects)
 synopsis_stage(io PUBLIC synopsis_util Eigen3::Eigen PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO)
+if(TARGET io_tests)
+  target_link_libraries(io_tests PRIVATE OpenImageIO::OpenImageIO)  # tests read the PNGs back
+endif()
 
 # The thin front: argument parsing and printing only.
 file(GLOB SYNOPSIS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
@@ -92,10 +95,11 @@ endif()
 
 if(SYNOPSIS_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
-  file(GLOB SYNOPSIS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  file(GLOB SYNOPSIS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/bench/*_bench.cpp)
   foreach(src IN LISTS SYNOPSIS_BENCH_SOURCES)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
+    target_compile_options(${name} PRIVATE ${SYNOPSIS_WARNINGS})
     target_link_libraries(${name} PRIVATE synopsis_affinity synopsis_io benchmark::benchmark)
     target_compile_definitions(${name} PRIVATE SYNOPSIS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endforeach()
