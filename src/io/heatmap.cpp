@@ -1,0 +1,301 @@
+#include "io/heatmap.h"
+
+#include <OpenImageIO/filesystem.h>
+#include <OpenImageIO/imageio.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include "io/atomic_file.h"
+#include "io/colormap.h"
+#include "util/error.h"
+
+namespace synopsis {
+
+namespace {
+
+constexpr int P = kHeatmapPlotSize;
+constexpr int kColorbarGap = 16, kColorbarWidth = 16;
+constexpr char kFont[] = "DejaVu Sans";
+constexpr double kInk = 0.12;  // text and lines: near black, softer on white
+
+struct CairoDeleter {
+  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
+  void operator()(cairo_t* c) const { cairo_destroy(c); }
+};
+using Surface = std::unique_ptr<cairo_surface_t, CairoDeleter>;
+using Context = std::unique_ptr<cairo_t, CairoDeleter>;
+
+// ---- Values to colours
+
+float percentile99(const Eigen::MatrixXf& m) {
+  std::vector<float> v(m.data(), m.data() + m.size());
+  const auto k = static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + k, v.end());
+  return v[static_cast<size_t>(k)];
+}
+
+// The entries [begin, end) that make pixel p of P along an axis of n entries.
+std::pair<int, int> source_range(int p, int n) {
+  if (n >= P) return {static_cast<int>(static_cast<long long>(p) * n / P), static_cast<int>(static_cast<long long>(p + 1) * n / P)};
+  const int i = static_cast<int>((2LL * p + 1) * n / (2LL * P));
+  return {i, i + 1};
+}
+
+// P x P box averages (or nearest entries) of m, row-major.
+std::vector<double> resample(const Eigen::MatrixXf& m) {
+  const int n = static_cast<int>(m.rows());
+  std::vector<double> rows(static_cast<size_t>(P) * n);  // [p * n + column]: rows collapsed first
+  for (int j = 0; j < n; ++j)
+    for (int p = 0; p < P; ++p) {
+      const auto [b, e] = source_range(p, n);
+      double sum = 0.0;
+      for (int i = b; i < e; ++i) sum += m(i, j);
+      rows[static_cast<size_t>(p) * n + j] = sum / (e - b);
+    }
+  std::vector<double> out(static_cast<size_t>(P) * P);
+  for (int p = 0; p < P; ++p)
+    for (int q = 0; q < P; ++q) {
+      const auto [b, e] = source_range(q, n);
+      double sum = 0.0;
+      for (int j = b; j < e; ++j) sum += rows[static_cast<size_t>(p) * n + j];
+      out[static_cast<size_t>(p) * P + q] = sum / (e - b);
+    }
+  return out;
+}
+
+// An RGB24 surface coloured by value(x, y) in [0, 1].
+template <typename F>
+Surface color_surface(int width, int height, F value) {
+  Surface s(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
+  cairo_surface_flush(s.get());
+  unsigned char* data = cairo_image_surface_get_data(s.get());
+  const int stride = cairo_image_surface_get_stride(s.get());
+  for (int y = 0; y < height; ++y) {
+    auto* row = reinterpret_cast<uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride);
+    for (int x = 0; x < width; ++x) {
+      const Rgb8 c = turbo(value(x, y));
+      row[x] = uint32_t{c.r} << 16 | uint32_t{c.g} << 8 | c.b;
+    }
+  }
+  cairo_surface_mark_dirty(s.get());
+  return s;
+}
+
+// ---- Text and ticks
+
+std::string fixed(double v, int decimals) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, decimals);
+  return std::string(buffer, r.ptr);
+}
+
+std::string significant(double v, int digits) {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, digits);
+  return std::string(buffer, r.ptr);
+}
+
+// 1, 2 or 5 times a power of ten, giving about `count` steps over `span`.
+double nice_step(double span, int count) {
+  const double raw = span / count;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  const double r = raw / magnitude;
+  return (r < 1.5 ? 1.0 : r < 3.5 ? 2.0 : r < 7.5 ? 5.0 : 10.0) * magnitude;
+}
+
+int decimals_for(double step) { return std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9))); }
+
+struct Tick {
+  double offset;  // pixels from the plot's first edge
+  std::string label;
+};
+
+std::vector<Tick> time_ticks(int n, const HeatmapTime& time) {
+  const auto pixel = [n](double sample) { return (sample + 0.5) * P / n; };
+  std::vector<Tick> ticks;
+  if (time.seconds_per_sample > 0.0) {
+    const double span = (n - 1) * time.seconds_per_sample;
+    if (span <= 0.0) return {{pixel(0), "0"}};
+    const double step = nice_step(span, 6);
+    for (int i = 0; i * step <= span * (1 + 1e-9); ++i)
+      ticks.push_back({pixel(i * step / time.seconds_per_sample), fixed(i * step, decimals_for(step))});
+    return ticks;
+  }
+  const long long first = time.first_frame, stride = std::max(1, time.frames_per_sample);
+  const long long last = first + (n - 1) * stride;
+  const auto step = static_cast<long long>(std::max(1.0, nice_step(std::max<double>(1, static_cast<double>(last - first)), 6)));
+  for (long long f = (first + step - 1) / step * step; f <= last; f += step)
+    ticks.push_back({pixel(static_cast<double>(f - first) / static_cast<double>(stride)), std::to_string(f)});
+  return ticks;
+}
+
+std::string time_caption(const HeatmapTime& time) {
+  return time.seconds_per_sample > 0.0 ? "time (s) from frame " + std::to_string(time.first_frame) : "frame";
+}
+
+void set_font(cairo_t* cr, double size, bool bold = false) {
+  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, size);
+}
+
+// Draws s with the point (ax, ay) of its ink box at (x, y): (0, 0) top-left, (0.5, 0.5) centre.
+void text(cairo_t* cr, const std::string& s, double x, double y, double ax, double ay) {
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, s.c_str(), &e);
+  cairo_move_to(cr, std::round(x - e.x_bearing - ax * e.width), std::round(y - e.y_bearing - ay * e.height));
+  cairo_show_text(cr, s.c_str());
+}
+
+void vertical_text(cairo_t* cr, const std::string& s, double x, double y) {
+  cairo_save(cr);
+  cairo_translate(cr, x, y);
+  cairo_rotate(cr, -std::numbers::pi / 2);
+  text(cr, s, 0, 0, 0.5, 0.5);
+  cairo_restore(cr);
+}
+
+// A 1-pixel line between pixel centres, crisp on the pixel grid.
+void line(cairo_t* cr, double x0, double y0, double x1, double y1) {
+  cairo_move_to(cr, std::floor(x0) + 0.5, std::floor(y0) + 0.5);
+  cairo_line_to(cr, std::floor(x1) + 0.5, std::floor(y1) + 0.5);
+  cairo_stroke(cr);
+}
+
+// The outline just outside a w x h box at (x, y), so it never covers the box's own pixels.
+void frame(cairo_t* cr, double x, double y, double w, double h) {
+  cairo_rectangle(cr, x - 0.5, y - 0.5, w + 1, h + 1);
+  cairo_stroke(cr);
+}
+
+// ---- One panel
+
+void draw_panel(cairo_t* cr, double x0, double y0, const HeatmapPanel& panel, const HeatmapTime& time) {
+  const Eigen::MatrixXf& m = panel.matrix;
+  SYNOPSIS_CHECK(m.rows() > 0 && m.rows() == m.cols());
+  SYNOPSIS_CHECK(m.allFinite());
+  const int n = static_cast<int>(m.rows());
+  const float p99 = percentile99(m);
+  const double scale = p99 > 0.0f ? p99 : 1.0;
+  const double left = x0 + kHeatmapPlotLeft, top = y0 + kHeatmapPlotTop, bottom = top + P;
+
+  const std::vector<double> cells = resample(m);
+  const Surface plot = color_surface(P, P, [&](int x, int y) { return cells[static_cast<size_t>(y) * P + x] / scale; });
+  cairo_set_source_surface(cr, plot.get(), left, top);
+  cairo_rectangle(cr, left, top, P, P);
+  cairo_fill(cr);
+
+  const double bar = left + P + kColorbarGap;
+  const Surface gradient = color_surface(kColorbarWidth, P, [](int, int y) { return (P - 0.5 - y) / P; });
+  cairo_set_source_surface(cr, gradient.get(), bar, top);
+  cairo_rectangle(cr, bar, top, kColorbarWidth, P);
+  cairo_fill(cr);
+
+  cairo_set_source_rgb(cr, kInk, kInk, kInk);
+  cairo_set_line_width(cr, 1.0);
+  frame(cr, left, top, P, P);
+  frame(cr, bar, top, kColorbarWidth, P);
+
+  set_font(cr, 15, true);
+  text(cr, panel.title, left + P / 2.0, y0 + kHeatmapPlotTop / 2.0, 0.5, 0.5);
+
+  set_font(cr, 11);
+  for (const Tick& t : time_ticks(n, time)) {
+    line(cr, left + t.offset, bottom + 1, left + t.offset, bottom + 5);
+    text(cr, t.label, left + t.offset, bottom + 9, 0.5, 0.0);
+    line(cr, left - 6, top + t.offset, left - 2, top + t.offset);
+    text(cr, t.label, left - 9, top + t.offset, 1.0, 0.5);
+  }
+  text(cr, time_caption(time), left + P / 2.0, bottom + 30, 0.5, 0.0);
+  vertical_text(cr, time_caption(time), x0 + 14, top + P / 2.0);
+
+  // Colorbar ticks: round values below p99, then p99 itself at the top ("at least": it saturates).
+  const double step = nice_step(scale, 5);
+  const double bar_right = bar + kColorbarWidth;
+  for (int i = 0; i * step < scale; ++i) {
+    const double y = bottom - i * step / scale * P;
+    if (y < top + 16) break;
+    line(cr, bar_right + 1, y, bar_right + 4, y);
+    text(cr, fixed(i * step, decimals_for(step)), bar_right + 7, y, 0.0, 0.5);
+  }
+  line(cr, bar_right + 1, top, bar_right + 4, top);
+  text(cr, "\u2265 " + significant(scale, 3), bar_right + 7, top, 0.0, 0.5);
+  vertical_text(cr, "dissimilarity, scale 0 to 99th percentile", bar_right + 60, top + P / 2.0);
+}
+
+// ---- Output
+
+Context white_canvas(const Surface& surface) {
+  Context cr(cairo_create(surface.get()));
+  cairo_set_source_rgb(cr.get(), 1, 1, 1);
+  cairo_paint(cr.get());
+  cairo_font_options_t* options = cairo_font_options_create();
+  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
+  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_SLIGHT);
+  cairo_set_font_options(cr.get(), options);
+  cairo_font_options_destroy(options);
+  return cr;
+}
+
+void write_png(const std::filesystem::path& path, const Surface& surface) {
+  cairo_surface_flush(surface.get());
+  const int w = cairo_image_surface_get_width(surface.get()), h = cairo_image_surface_get_height(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  const unsigned char* data = cairo_image_surface_get_data(surface.get());
+  std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const uint32_t v = reinterpret_cast<const uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride)[x];
+      uint8_t* out = &rgb[(static_cast<size_t>(y) * w + x) * 3];
+      out[0] = static_cast<uint8_t>(v >> 16);
+      out[1] = static_cast<uint8_t>(v >> 8);
+      out[2] = static_cast<uint8_t>(v);
+    }
+
+  // Encode in memory, so the file itself goes through the atomic writer.
+  std::vector<unsigned char> png;
+  OIIO::Filesystem::IOVecOutput proxy(png);
+  const std::string name = path.filename().string();
+  auto out = OIIO::ImageOutput::create("png", &proxy);
+  if (!out) throw InternalError("OpenImageIO has no PNG writer: " + OIIO::geterror());
+  OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
+  spec.attribute("Software", "synopsis " SYNOPSIS_VERSION);
+  spec.attribute("oiio:ColorSpace", "sRGB");
+  if (!out->open(name, spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgb.data()) || !out->close())
+    throw InternalError("PNG encoding of " + path.string() + " failed: " + out->geterror());
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+}
+
+}  // namespace
+
+void write_heatmap_png(const std::filesystem::path& path, const HeatmapPanel& panel, const HeatmapTime& time) {
+  const Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, kHeatmapWidth, kHeatmapHeight));
+  const Context cr = white_canvas(surface);
+  draw_panel(cr.get(), 0, 0, panel, time);
+  write_png(path, surface);
+}
+
+void write_heatmap_grid_png(const std::filesystem::path& path, std::span<const HeatmapPanel> panels,
+                            const HeatmapTime& time, const std::string& title) {
+  SYNOPSIS_CHECK(!panels.empty());
+  const int rows = static_cast<int>((panels.size() + 1) / 2);
+  const int columns = panels.size() > 1 ? 2 : 1;
+  const Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, columns * kHeatmapWidth,
+                                                   kHeatmapGridTitleHeight + rows * kHeatmapHeight));
+  const Context cr = white_canvas(surface);
+  cairo_set_source_rgb(cr.get(), kInk, kInk, kInk);
+  set_font(cr.get(), 18, true);
+  text(cr.get(), title, columns * kHeatmapWidth / 2.0, kHeatmapGridTitleHeight / 2.0 + 4, 0.5, 0.5);
+  for (size_t i = 0; i < panels.size(); ++i)
+    draw_panel(cr.get(), static_cast<double>(i % 2) * kHeatmapWidth,
+               kHeatmapGridTitleHeight + static_cast<double>(i / 2) * kHeatmapHeight, panels[i], time);
+  write_png(path, surface);
+}
+
+}  // namespace synopsis
