@@ -1,0 +1,48 @@
+#include "cli/clip_options.h"
+
+#include "util/parallel.h"
+
+namespace synopsis::cli {
+
+void ClipOptions::add_to(CLI::App* command) {
+  command->add_option("CLIP", path, "Motion clip: a .bvh file, or an .amc file with its .asf beside it")
+      ->required();
+  command->add_option("--asf", load.asf_path, "Skeleton (.asf) for an .amc clip, if not found beside it");
+  command->add_option("--scale", load.scale, "Multiply every length by this factor")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--threads", threads, "Worker threads (0 = all cores); results do not depend on it")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+}
+
+Clip ClipOptions::load_clip() const {
+  set_thread_count(threads);
+  return synopsis::load_clip(path, load);
+}
+
+void AnalysisOptions::add_to(CLI::App* command) {
+  command->add_option("--rate", aspects.analysis_rate, "Analysis frame rate in frames per second (0 = file rate)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  command->add_flag("--keep-reference-frame", aspects.keep_reference_frame,
+                    "Analyse a detected leading reference pose (cgspeed T-pose) as motion");
+  command->add_flag("--no-smooth", no_smooth, "Skip Loess smoothing of the motion");
+  command->add_option("--loess-bandwidth", aspects.loess_bandwidth, "Loess half-window in seconds")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  command->add_option("--loess-degree", aspects.loess_degree, "Loess local polynomial degree")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
+  command->add_option("--weights", weights_file,
+                      "JSON joint weights: {\"Head\": 2, \"angles\": {\"LeftHand\": 0}} replaces the default rule");
+}
+
+AspectOptions AnalysisOptions::resolve() const {
+  AspectOptions out = aspects;
+  out.smooth = !no_smooth;
+  if (!weights_file.empty()) out.weight_overrides = read_joint_weight_overrides(weights_file);
+  return out;
+}
+
+}  // namespace synopsis::cli

@@ -1,0 +1,34 @@
+// clip_options.h — the options every subcommand that reads a clip shares.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "aspects/aspects.h"
+#include "motion/clip.h"
+
+namespace synopsis::cli {
+
+struct ClipOptions {
+  std::string path;
+  LoadOptions load;
+  int threads = 0;
+
+  // CLIP, --asf, --scale, --threads.
+  void add_to(CLI::App* command);
+  // Applies --threads and loads the clip (InputError on bad files).
+  Clip load_clip() const;
+};
+
+struct AnalysisOptions {
+  AspectOptions aspects;
+  std::string weights_file;
+  bool no_smooth = false;
+
+  // --rate, --keep-reference-frame, --no-smooth, --loess-bandwidth, --loess-degree, --weights.
+  void add_to(CLI::App* command);
+  // The aspect options with the weights file read in.
+  AspectOptions resolve() const;
+};
+
+}  // namespace synopsis::cli

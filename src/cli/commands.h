@@ -1,0 +1,14 @@
+// commands.h — the subcommands of the `synopsis` front.
+//
+// Each add_*_command registers a CLI11 subcommand and the callback that runs it. Callbacks call
+// the library and print; they throw InputError for bad input (exit 2). main.cpp owns exit codes.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace synopsis::cli {
+
+void add_info_command(CLI::App& app);
+void add_aspects_command(CLI::App& app);
+
+}  // namespace synopsis::cli

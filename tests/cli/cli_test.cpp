@@ -1,0 +1,149 @@
+// The `synopsis` front end as a user meets it: exit codes, one-line errors, the JSON shapes other
+// tools read, and the files it writes.
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imageio.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_paths.h"
+
+namespace synopsis {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Result run(const std::string& args) {
+  static const fs::path dir = testing::scratch_dir("cli_run");
+  const fs::path out = dir / "stdout", err = dir / "stderr";
+  const std::string cmd = std::string(SYNOPSIS_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  Result r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+const std::string kWalk = testing::shared_mocap("cmu_02_01_walk.bvh");
+const std::string kAmc = testing::shared_mocap("cmu_131_04_start_hop_stop.amc");
+
+TEST(Cli, HelpAndVersionOnEveryCommand) {
+  for (const std::string sub : {"", "info ", "aspects "}) {
+    const Result help = run(sub + "--help");
+    EXPECT_EQ(help.exit_code, 0) << sub;
+    EXPECT_NE(help.out.find("Usage"), std::string::npos) << sub;
+    const Result version = run(sub + "--version");
+    EXPECT_EQ(version.exit_code, 0) << sub;
+    EXPECT_EQ(version.out, "synopsis " SYNOPSIS_VERSION "\n") << sub;
+  }
+}
+
+TEST(Cli, UsageErrorsExitTwoWithOneLine) {
+  for (const std::string args : {"", "frobnicate", "info", "info a.bvh --scale -1", "aspects a.bvh --rate x"}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_TRUE(r.out.empty()) << args;
+  }
+}
+
+TEST(Cli, InfoJsonHasTheDocumentedShape) {
+  const Result r = run("info " + kWalk + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["clip"], kWalk);
+  EXPECT_EQ(j["format"], "bvh");
+  EXPECT_EQ(j["frames"], 344);
+  EXPECT_NEAR(j["frame_time"].get<double>(), 1.0 / 120, 1e-6);
+  ASSERT_EQ(j["joints"].size(), 31u);
+  EXPECT_EQ(j["joints"][0], "Hips");
+  EXPECT_EQ(j["reference_frame"], 0);
+  ASSERT_EQ(j["bbox"].size(), 2u);
+  for (int axis = 0; axis < 3; ++axis) EXPECT_LT(j["bbox"][0][axis].get<double>(), j["bbox"][1][axis].get<double>());
+  // Standing head about 24 CMU units above the floor.
+  EXPECT_GT(j["bbox"][1][1].get<double>() - j["bbox"][0][1].get<double>(), 20.0);
+  EXPECT_EQ(j["units"]["guess"], "CMU ASF units (1/0.45 inch)");
+}
+
+TEST(Cli, InfoReadsAnAmcWithItsAsfBeside) {
+  const Result r = run("info " + kAmc + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["format"], "amc");
+  EXPECT_EQ(j["frames"], 1086);
+  EXPECT_TRUE(j["reference_frame"].is_null());
+  EXPECT_NE(j["skeleton"].get<std::string>().find("cmu_131.asf"), std::string::npos);
+}
+
+TEST(Cli, BadFilesExitTwoWithFileAndLine) {
+  const fs::path dir = testing::scratch_dir("cli_bad");
+  std::ofstream(dir / "cut.bvh") << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n";
+  std::ofstream(dir / "lonely.amc") << ":FULLY-SPECIFIED\n1\nroot 0 0 0 0 0 0\n";
+  const Result cut = run("info " + (dir / "cut.bvh").string());
+  EXPECT_EQ(cut.exit_code, 2);
+  EXPECT_EQ(lines(cut.err), 1) << cut.err;
+  EXPECT_NE(cut.err.find("cut.bvh:"), std::string::npos) << cut.err;
+  const Result missing = run("info " + (dir / "nothing.bvh").string());
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("no such file"), std::string::npos) << missing.err;
+  const Result lonely = run("info " + (dir / "lonely.amc").string());
+  EXPECT_EQ(lonely.exit_code, 2);
+  EXPECT_NE(lonely.err.find(".asf"), std::string::npos) << lonely.err;
+}
+
+TEST(Cli, AspectsWritesHeatmapsAndRawMatrices) {
+  const fs::path dir = testing::scratch_dir("cli_aspects") / "walk";
+  const Result r = run("aspects " + kWalk + " -o " + dir.string() + " --raw");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto meta = nlohmann::json::parse(slurp(dir / "aspects.json"));
+  const auto frames = meta["frames"].get<std::vector<int>>();
+  ASSERT_EQ(frames.size(), 86u);  // frames 1..343 at 30 fps: every 4th file frame
+  EXPECT_EQ(frames.front(), 1);
+  EXPECT_EQ(frames[1], 5);
+  for (const std::string name : {"positions", "angles", "velocities", "angular_speeds"}) {
+    auto in = OIIO::ImageInput::open((dir / (name + ".png")).string());
+    ASSERT_TRUE(in) << name;
+    EXPECT_GT(in->spec().width, 86);
+    const std::string npy = slurp(dir / (name + ".npy"));
+    EXPECT_EQ(npy.substr(1, 5), "NUMPY");
+    EXPECT_GE(npy.size(), 86u * 86u * 4u);
+  }
+  EXPECT_TRUE(fs::exists(dir / "affinity.png"));
+}
+
+TEST(Cli, AFailedRunWritesNothing) {
+  const fs::path dir = testing::scratch_dir("cli_nothing") / "out";
+  const Result r = run("aspects " + kWalk + " -o " + dir.string() + " --weights " + (dir / "missing.json").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(Cli, OutputDoesNotDependOnTheThreadCount) {
+  const fs::path dir = testing::scratch_dir("cli_threads");
+  ASSERT_EQ(run("aspects " + kWalk + " --raw --threads 1 -o " + (dir / "one").string()).exit_code, 0);
+  ASSERT_EQ(run("aspects " + kWalk + " --raw --threads 2 -o " + (dir / "two").string()).exit_code, 0);
+  for (const std::string f : {"positions.npy", "angles.npy", "velocities.npy", "angular_speeds.npy", "affinity.png"})
+    EXPECT_EQ(slurp(dir / "one" / f), slurp(dir / "two" / f)) << f;
+}
+
+}  // namespace
+}  // namespace synopsis
