@@ -2,6 +2,8 @@
 // tools read, and the files it writes.
 #include <gtest/gtest.h>
 
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
 
 #include <cstdlib>
@@ -143,6 +145,22 @@ TEST(Cli, OutputDoesNotDependOnTheThreadCount) {
   ASSERT_EQ(run("aspects " + kWalk + " --raw --threads 2 -o " + (dir / "two").string()).exit_code, 0);
   for (const std::string f : {"positions.npy", "angles.npy", "velocities.npy", "angular_speeds.npy", "affinity.png"})
     EXPECT_EQ(slurp(dir / "one" / f), slurp(dir / "two" / f)) << f;
+}
+
+// The README's main command on the bundled clip, against a golden image: the whole chain from the
+// BVH file to the Figure-4 overview. On failure the difference image is left beside the output.
+TEST(Cli, DefaultClipHeatmapsMatchTheGolden) {
+  const fs::path dir = testing::scratch_dir("cli_golden");
+  const Result r = run("aspects " + testing::source_path("scenes/clips/cmu_131_04_start_hop_stop.bvh") + " -o " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const OIIO::ImageBuf made((dir / "affinity.png").string());
+  const OIIO::ImageBuf golden(testing::source_path("tests/golden/cmu_131_04_affinity.png"));
+  ASSERT_EQ(made.spec().width, golden.spec().width);
+  ASSERT_EQ(made.spec().height, golden.spec().height);
+  const auto cmp = OIIO::ImageBufAlgo::compare(made, golden, 2.0 / 255, 0.0);
+  if (cmp.nfail > 0) OIIO::ImageBufAlgo::absdiff(made, golden).write((dir / "diff.png").string());
+  EXPECT_LT(cmp.meanerror, 0.5 / 255) << "see " << (dir / "diff.png");
+  EXPECT_LT(cmp.nfail, made.spec().image_pixels() / 1000) << "see " << (dir / "diff.png");
 }
 
 }  // namespace
