@@ -55,6 +55,8 @@ Clip load_clip(const std::string& path, const LoadOptions& options) {
   clip.path = path;
   const std::string ext = lower_extension(path);
   if (ext == ".bvh") {
+    if (!options.asf_path.empty())
+      throw InputError(path, 0, 0, "a BVH file carries its own skeleton; --asf is only for .amc clips");
     BvhData data = read_bvh(path, options.scale);
     clip.format = ClipFormat::kBvh;
     clip.skeleton_path = path;

@@ -144,6 +144,15 @@ TEST(Clip, LoadsBvhWhateverTheExtensionCase) {
   EXPECT_EQ(clip.motion.frame_count, 3);
 }
 
+TEST(Clip, AnAsfGivenForABvhIsRefused) {
+  const fs::path dir = testing::scratch_dir("clip_bvh_asf");
+  const std::string bvh = write(dir / "walk.bvh", kBvh).string();
+  LoadOptions options;
+  options.asf_path = write(dir / "walk.asf", kAsf).string();
+  EXPECT_EQ(error_of([&] { load_clip(bvh, options); }),
+            bvh + ": a BVH file carries its own skeleton; --asf is only for .amc clips");
+}
+
 TEST(Clip, LoadsTheSharedCmuAmc) {
   const Clip clip = load_clip(testing::shared_mocap("cmu_131_04_start_hop_stop.amc"));
   EXPECT_EQ(fs::path(clip.skeleton_path).filename(), "cmu_131.asf");
