@@ -72,7 +72,7 @@ synopsis_stage(aspects PUBLIC synopsis_motion PRIVATE nlohmann_json::nlohmann_js
 synopsis_stage(affinity PUBLIC synopsis_aspects)
 synopsis_stage(io PUBLIC synopsis_util Eigen3::Eigen PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO)
 if(TARGET io_tests)
-  target_link_libraries(io_tests PRIVATE OpenImageIO::OpenImageIO)  # tests read the PNGs back
+  target_link_libraries(io_tests PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO)  # tests read PNGs back
 endif()
 
 # The thin front: argument parsing and printing only.

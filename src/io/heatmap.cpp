@@ -1,7 +1,5 @@
 #include "io/heatmap.h"
 
-#include <OpenImageIO/filesystem.h>
-#include <OpenImageIO/imageio.h>
 #include <cairo.h>
 
 #include <algorithm>
@@ -12,8 +10,8 @@
 #include <numbers>
 #include <vector>
 
-#include "io/atomic_file.h"
 #include "io/colormap.h"
+#include "io/png.h"
 #include "util/error.h"
 
 namespace synopsis {
@@ -243,42 +241,13 @@ Context white_canvas(const Surface& surface) {
   return cr;
 }
 
-void write_png(const std::filesystem::path& path, const Surface& surface) {
-  cairo_surface_flush(surface.get());
-  const int w = cairo_image_surface_get_width(surface.get()), h = cairo_image_surface_get_height(surface.get());
-  const int stride = cairo_image_surface_get_stride(surface.get());
-  const unsigned char* data = cairo_image_surface_get_data(surface.get());
-  std::vector<uint8_t> rgb(static_cast<size_t>(w) * h * 3);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const uint32_t v = reinterpret_cast<const uint32_t*>(data + static_cast<std::ptrdiff_t>(y) * stride)[x];
-      uint8_t* out = &rgb[(static_cast<size_t>(y) * w + x) * 3];
-      out[0] = static_cast<uint8_t>(v >> 16);
-      out[1] = static_cast<uint8_t>(v >> 8);
-      out[2] = static_cast<uint8_t>(v);
-    }
-
-  // Encode in memory, so the file itself goes through the atomic writer.
-  std::vector<unsigned char> png;
-  OIIO::Filesystem::IOVecOutput proxy(png);
-  const std::string name = path.filename().string();
-  auto out = OIIO::ImageOutput::create("png", &proxy);
-  if (!out) throw InternalError("OpenImageIO has no PNG writer: " + OIIO::geterror());
-  OIIO::ImageSpec spec(w, h, 3, OIIO::TypeDesc::UINT8);
-  spec.attribute("Software", "synopsis " SYNOPSIS_VERSION);
-  spec.attribute("oiio:ColorSpace", "sRGB");
-  if (!out->open(name, spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgb.data()) || !out->close())
-    throw InternalError("PNG encoding of " + path.string() + " failed: " + out->geterror());
-  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-}
-
 }  // namespace
 
 void write_heatmap_png(const std::filesystem::path& path, const HeatmapPanel& panel, const HeatmapTime& time) {
   const Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, kHeatmapWidth, kHeatmapHeight));
   const Context cr = white_canvas(surface);
   draw_panel(cr.get(), 0, 0, panel, time);
-  write_png(path, surface);
+  write_png(path, surface.get());
 }
 
 void write_heatmap_grid_png(const std::filesystem::path& path, std::span<const HeatmapPanel> panels,
@@ -295,7 +264,7 @@ void write_heatmap_grid_png(const std::filesystem::path& path, std::span<const H
   for (size_t i = 0; i < panels.size(); ++i)
     draw_panel(cr.get(), static_cast<double>(i % 2) * kHeatmapWidth,
                kHeatmapGridTitleHeight + static_cast<double>(i / 2) * kHeatmapHeight, panels[i], time);
-  write_png(path, surface);
+  write_png(path, surface.get());
 }
 
 }  // namespace synopsis
