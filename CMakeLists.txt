@@ -74,6 +74,7 @@ synopsis_stage(io PUBLIC synopsis_util Eigen3::Eigen PRIVATE OpenImageIO::OpenIm
 if(TARGET io_tests)
   target_link_libraries(io_tests PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO)  # tests read PNGs back
 endif()
+synopsis_stage(selection PUBLIC synopsis_util Eigen3::Eigen)
 
 # The thin front: argument parsing and printing only.
 file(GLOB SYNOPSIS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
