@@ -19,7 +19,7 @@ using selection_detail::check_curve;
 
 // Past 6.5 gamma, a < 2^-54 and 1 - a rounds to exactly 1: Eq. 8 cut there is Eq. 8 everywhere.
 constexpr double kPullReach = 6.5;
-constexpr double kGammaFloorSeconds = 0.15;
+constexpr double kGammaFloorSeconds = 0.1;
 
 void check_window(double value, const char* name) {
   if (!std::isfinite(value) || value < 0.0)
@@ -110,12 +110,10 @@ class Picker {
 
 }  // namespace
 
-double automatic_gamma(int frames, int poses, double delta, double frame_time) {
+double automatic_gamma(double delta, double frame_time) {
   selection_detail::check_frame_time(frame_time);
-  if (frames < 1 || poses < 0 || !std::isfinite(delta) || delta < 0.0)
-    throw InputError("pose selection: automatic gamma needs frames >= 1, poses >= 0 and a finite delta >= 0");
-  const double spacing = poses > 0 ? frames / (2.0 * poses) : 0.0;
-  return std::max({spacing, delta, kGammaFloorSeconds / frame_time});
+  if (!std::isfinite(delta) || delta < 0.0) throw InputError("pose selection: automatic gamma needs a finite delta >= 0");
+  return std::max(delta, kGammaFloorSeconds / frame_time);
 }
 
 Ranking select_key_poses(const Eigen::MatrixXd& curve, const SelectionOptions& options) {
@@ -126,7 +124,7 @@ Ranking select_key_poses(const Eigen::MatrixXd& curve, const SelectionOptions& o
   Ranking ranking;
   ranking.delta = options.delta > 0.0 ? options.delta : automatic_delta(curve, options.frame_time);
   ranking.gamma =
-      options.gamma > 0.0 ? options.gamma : automatic_gamma(n, options.poses, ranking.delta, options.frame_time);
+      options.gamma > 0.0 ? options.gamma : automatic_gamma(ranking.delta, options.frame_time);
   const Eigen::MatrixXd e = selection_detail::SmoothCurve(curve, ranking.delta).residual();
   ranking.smooth_curve = curve - e;
   ranking.initial_r.resize(static_cast<size_t>(n));

@@ -36,9 +36,7 @@
 //
 // The order of the picks is the ranking: the first k of a ranking of K are the hierarchy's top k
 // levels (the paper's Figure 5 rows), and with the same delta and gamma a run for k gives exactly
-// those k. The automatic gamma depends on K, so two runs with different K and automatic gamma may
-// disagree below the first pick; give gamma (or use the threshold) for rankings that nest across
-// runs.
+// those k (the automatic windows do not depend on K).
 //
 // Automatic windows, in analysis frames (frame_time seconds each):
 //   delta: the smallest of 17 candidates 0.1 s x 20^(k/16), k = 0..16 (0.1 s to 2 s, about 1.21x
@@ -50,14 +48,14 @@
 //          smooth on the scale of delta, so its arc length is measured through every
 //          max(1, floor(delta / 4))-th frame (and the last): under 1% short, and each candidate
 //          then costs the same whatever delta.
-//   gamma: max(N / (2K), delta, 0.15 s). N / (2K) shrinks with the number of selections, so a
-//          pick half the mean spacing from an earlier one keeps only 1 - e^-1 = 63% of its r and
-//          one at the mean spacing 98%. The floor is the paper's "certain threshold depending on
-//          the polling resolution". Below delta, the shoulders of a broad extreme keep most of
-//          their r and are picked next to it (on CMU 131_04 in threshold mode, gamma = 0.15 s
-//          took 5 frames within 0.6 s of the hop's peak, gamma = delta only its two local
-//          maxima); 0.15 s keeps it meaningful for a tiny explicit delta. With poses = 0 the
-//          number of selections is unknown and gamma is the floor.
+//   gamma: max(delta, 0.1 s). Below delta the shoulders of a broad extreme keep most of their r
+//          and are picked next to it (features closer than delta are one feature at this
+//          smoothing); 0.1 s — three frames at 30 fps — is the paper's "threshold depending on
+//          the polling resolution". The paper also lets gamma grow with N / K; measured on the
+//          development clips (synopsis eval, README) that spread the picks away from action
+//          that is concentrated in time (a hop's five key moments lie within 0.9 s) and caught
+//          71% of the annotated moments against 87% without it, so gamma does not depend on K:
+//          rankings with automatic windows nest across runs.
 //
 // Cost: O(N d delta) for Eq. 6 (in parallel), O(N) a pick. 2,000 frames in 6-D take 0.5-3 ms
 // of one core at 30 analysis frames a second (the most when delta reaches 2 s), 5 ms at 120.
@@ -129,7 +127,7 @@ Ranking select_key_poses(const Eigen::MatrixXd& curve, const SelectionOptions& o
 
 // The automatic windows above, for a valid curve; `poses` = 0 means unknown (threshold mode).
 double automatic_delta(const Eigen::MatrixXd& curve, double frame_time);
-double automatic_gamma(int frames, int poses, double delta, double frame_time);
+double automatic_gamma(double delta, double frame_time);
 
 // Baselines: k poses each.
 Ranking select_uniform(int frame_count, int k);

@@ -254,16 +254,14 @@ TEST(KeyPoses, AutomaticDeltaIsTheFirstCandidateThatHalvesTheArcLength) {
   }
 }
 
-TEST(KeyPoses, AutomaticGammaShrinksWithThePosesDownToItsFloor) {
-  EXPECT_DOUBLE_EQ(automatic_gamma(300, 3, 6.0, kFrameTime), 50.0);    // N / 2K
-  EXPECT_DOUBLE_EQ(automatic_gamma(300, 100, 6.0, kFrameTime), 6.0);   // delta
-  EXPECT_DOUBLE_EQ(automatic_gamma(300, 100, 1.0, kFrameTime), 4.5);   // 0.15 s
-  EXPECT_DOUBLE_EQ(automatic_gamma(300, 0, 8.0, kFrameTime), 8.0);     // threshold mode: the floor
-  EXPECT_DOUBLE_EQ(automatic_gamma(300, 100, 1.0, 1.0 / 120), 18.0);   // the floor is in seconds
+TEST(KeyPoses, AutomaticGammaIsDeltaWithAFloorInSeconds) {
+  EXPECT_DOUBLE_EQ(automatic_gamma(6.0, kFrameTime), 6.0);        // delta
+  EXPECT_DOUBLE_EQ(automatic_gamma(1.0, kFrameTime), 3.0);        // 0.1 s
+  EXPECT_DOUBLE_EQ(automatic_gamma(1.0, 1.0 / 120), 12.0);        // the floor is in seconds
 
   const Ranking r = select_key_poses(three_bumps(), poses(3));
   EXPECT_DOUBLE_EQ(r.delta, automatic_delta(three_bumps(), kFrameTime));
-  EXPECT_DOUBLE_EQ(r.gamma, 50.0);
+  EXPECT_DOUBLE_EQ(r.gamma, automatic_gamma(r.delta, kFrameTime));
   SelectionOptions o = poses(3);
   o.delta = 2.5;
   o.gamma = 7.0;
@@ -373,7 +371,7 @@ TEST(KeyPoses, RefusesWhatCannotBeDone) {
   bad(17, 1) = NAN;
   EXPECT_THROW(select_key_poses(bad, poses(1)), InputError);
   EXPECT_THROW(automatic_delta(c, -1.0), InputError);
-  EXPECT_THROW(automatic_gamma(0, 1, 1.0, kFrameTime), InputError);
+  EXPECT_THROW(automatic_gamma(-1.0, kFrameTime), InputError);
 }
 
 }  // namespace
