@@ -198,6 +198,13 @@ Eigen::MatrixXf AspectDistance::matrix() const {
   return out;
 }
 
+Eigen::MatrixXd AspectDistance::features() const {
+  Eigen::MatrixXd out(frames_, euclidean_.cols() + quaternions_.cols());
+  out.leftCols(euclidean_.cols()) = euclidean_;
+  out.rightCols(quaternions_.cols()) = quaternions_.rowwise() - quaternions_.colwise().mean();
+  return out;
+}
+
 Eigen::MatrixXf affinity_matrix(const Aspect& aspect, const AffinityOptions& options) {
   return AspectDistance(aspect, options).matrix();
 }

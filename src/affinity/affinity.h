@@ -61,6 +61,13 @@ class AspectDistance {
   // All pairs at once.
   Eigen::MatrixXf matrix() const;
 
+  // The standardized features themselves, one row a frame, every column centred: the Euclidean
+  // columns, then the quaternion ones. The Euclidean distance between rows a and b is D(a, b)
+  // without the time window, except that a quaternion block compares qa with qb as aligned
+  // (both on the mean's hemisphere) instead of taking the sign-aware minimum; the two agree
+  // wherever the block's scaled qa.qb >= 0. For the unreduced curve and PCA (stacked_features.h).
+  Eigen::MatrixXd features() const;
+
  private:
   double window(int a, int b) const;
 
