@@ -77,22 +77,32 @@ if(TARGET io_tests)
 endif()
 synopsis_stage(selection PUBLIC synopsis_util Eigen3::Eigen)
 
+synopsis_stage(pipeline PUBLIC synopsis_embedding synopsis_selection PRIVATE nlohmann_json::nlohmann_json)
+
 # The thin front: argument parsing and printing only.
 file(GLOB SYNOPSIS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(synopsis ${SYNOPSIS_CLI_SOURCES})
 target_compile_options(synopsis PRIVATE ${SYNOPSIS_WARNINGS})
-target_link_libraries(synopsis PRIVATE synopsis_affinity synopsis_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(synopsis PRIVATE synopsis_pipeline synopsis_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(SYNOPSIS_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/tests/cli)
   file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cli/*_test.cpp)
   if(cli_tests)
     add_executable(cli_tests ${cli_tests})
     target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-    target_link_libraries(cli_tests PRIVATE synopsis_affinity synopsis_io GTest::gtest_main nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
+    target_link_libraries(cli_tests PRIVATE synopsis_pipeline synopsis_io GTest::gtest_main nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
     target_compile_definitions(cli_tests PRIVATE SYNOPSIS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
       SYNOPSIS_BINARY="$<TARGET_FILE:synopsis>")
     add_dependencies(cli_tests synopsis)
     gtest_discover_tests(cli_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
   endif()
+endif()
+
+# The tool that derives the evaluation's annotated key moments (tests/annotations).
+if(SYNOPSIS_BUILD_TESTS)
+  add_executable(find_moments ${CMAKE_SOURCE_DIR}/tests/annotations/find_moments.cpp)
+  target_compile_options(find_moments PRIVATE ${SYNOPSIS_WARNINGS})
+  target_link_libraries(find_moments PRIVATE synopsis_motion nlohmann_json::nlohmann_json)
+  target_compile_definitions(find_moments PRIVATE SYNOPSIS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endif()
 
 if(SYNOPSIS_BUILD_BENCHMARKS)

@@ -1,0 +1,46 @@
+// evaluation.h — how well picked poses catch annotated key moments (the paper's Table 1).
+//
+// Annotations: a JSON file
+//   {"tolerance": 0.1,
+//    "clips": [{"clip": "path/relative/to/this/file.bvh", "split": "development"|"test",
+//               "rule": "jump", "moments": [{"frame": 715, "label": "apex of flight"}, ...]}, ...]}
+// A moment is caught when a pick lies within `tolerance` seconds of it, one to one: a pick
+// explains at most one moment, so two moments 0.2 s apart need two picks (a maximum bipartite
+// matching between picks and moments). Each method gets k = moments + 2 picks.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace synopsis {
+
+struct AnnotatedMoment {
+  int frame = 0;  // file frame
+  std::string label;
+};
+
+struct AnnotatedClip {
+  std::string clip;   // path, resolved against the annotation file's folder
+  std::string split;  // "development" or "test"
+  std::string rule;
+  std::vector<AnnotatedMoment> moments;
+};
+
+struct Annotations {
+  double tolerance = 0.1;  // seconds
+  std::vector<AnnotatedClip> clips;
+};
+
+// Throws InputError naming the file for anything malformed.
+Annotations read_annotations(const std::string& path);
+
+// The most moments that picks can explain one to one within `tolerance` seconds.
+int matched_moments(const std::vector<double>& pick_times, const std::vector<double>& moment_times, double tolerance);
+
+// The mean of matched_moments over `draws` sets of k distinct analysis frames drawn uniformly
+// (std::mt19937_64(seed)), the chance level of the table. `analysis_times` are the candidates.
+double random_matched_moments(const std::vector<double>& analysis_times, const std::vector<double>& moment_times, int k,
+                              double tolerance, int draws = 200, std::uint64_t seed = 1);
+
+}  // namespace synopsis

@@ -1,0 +1,125 @@
+#include "pipeline/key_poses.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "util/error.h"
+
+namespace synopsis {
+
+namespace {
+
+struct MethodName {
+  KeyPoseMethod method;
+  const char* name;
+};
+constexpr std::array<MethodName, 8> kMethods = {{{KeyPoseMethod::kRmds, "rmds"},
+                                                 {KeyPoseMethod::kMds, "mds"},
+                                                 {KeyPoseMethod::kClassical, "classical"},
+                                                 {KeyPoseMethod::kPca, "pca"},
+                                                 {KeyPoseMethod::kRaw, "raw"},
+                                                 {KeyPoseMethod::kUniform, "uniform"},
+                                                 {KeyPoseMethod::kSimplify, "simplify"},
+                                                 {KeyPoseMethod::kKmedoids, "kmedoids"}}};
+
+// The embedding a method selects on; the baselines on curves use the unreduced one.
+EmbeddingMethod curve_of(KeyPoseMethod m) {
+  switch (m) {
+    case KeyPoseMethod::kRmds: return EmbeddingMethod::kRmds;
+    case KeyPoseMethod::kMds: return EmbeddingMethod::kMds;
+    case KeyPoseMethod::kClassical: return EmbeddingMethod::kClassical;
+    case KeyPoseMethod::kPca: return EmbeddingMethod::kPca;
+    default: return EmbeddingMethod::kRaw;
+  }
+}
+
+bool paper_selection(KeyPoseMethod m) {
+  return m != KeyPoseMethod::kUniform && m != KeyPoseMethod::kSimplify && m != KeyPoseMethod::kKmedoids;
+}
+
+// The analysis frame nearest to a file frame (frames are sorted).
+int nearest_index(const std::vector<int>& frames, int frame) {
+  const auto it = std::lower_bound(frames.begin(), frames.end(), frame);
+  if (it == frames.begin()) return 0;
+  if (it == frames.end()) return static_cast<int>(frames.size()) - 1;
+  const int i = static_cast<int>(it - frames.begin());
+  return (*it - frame) < (frame - frames[i - 1]) ? i : i - 1;
+}
+
+}  // namespace
+
+const char* key_pose_method_name(KeyPoseMethod method) {
+  for (const MethodName& m : kMethods)
+    if (m.method == method) return m.name;
+  return "?";
+}
+
+KeyPoseMethod parse_key_pose_method(const std::string& name) {
+  std::string valid;
+  for (const MethodName& m : kMethods) {
+    if (name == m.name) return m.method;
+    valid += valid.empty() ? m.name : std::string("|") + m.name;
+  }
+  throw InputError("unknown method '" + name + "'; expected one of " + valid);
+}
+
+std::vector<KeyPoseMethod> all_key_pose_methods() {
+  std::vector<KeyPoseMethod> out;
+  for (const MethodName& m : kMethods) out.push_back(m.method);
+  return out;
+}
+
+KeyPoseResult find_key_poses(const Clip& clip, const KeyPoseOptions& options) {
+  const int file_frames = clip.motion.frame_count;
+  for (int f : options.prior_frames)
+    if (f < 0 || f >= file_frames)
+      throw InputError("prior frame " + std::to_string(f) + " is outside the clip (frames 0.." +
+                       std::to_string(file_frames - 1) + ")");
+  if (options.delta_seconds < 0 || options.gamma_seconds < 0) throw InputError("delta and gamma must be >= 0 seconds");
+
+  KeyPoseResult out;
+  out.aspects = compute_aspects(clip.skeleton, clip.motion, options.aspects);
+  const Aspects& aspects = out.aspects;
+  const int n = aspects.frame_count();
+
+  SelectionOptions selection = options.selection;
+  selection.frame_time = aspects.frame_time;
+  if (options.delta_seconds > 0) selection.delta = options.delta_seconds / aspects.frame_time;
+  if (options.gamma_seconds > 0) selection.gamma = options.gamma_seconds / aspects.frame_time;
+  for (int f : options.prior_frames) {
+    if (aspects.skipped_reference_frame && f == *aspects.skipped_reference_frame)
+      throw InputError("prior frame " + std::to_string(f) + " is the skipped reference pose, not motion");
+    const int index = nearest_index(aspects.frames, f);
+    for (size_t i = 0; i < selection.priors.size(); ++i)
+      if (selection.priors[i] == index)
+        throw InputError("prior frames " + std::to_string(options.prior_frames[i]) + " and " + std::to_string(f) +
+                         " are the same analysis frame (file frame " + std::to_string(aspects.frames[index]) + ")");
+    selection.priors.push_back(index);
+  }
+  const int k = selection.poses;
+  if (k > n)
+    throw InputError("asked for " + std::to_string(k) + " poses but the clip has only " + std::to_string(n) +
+                     " analysis frames");
+
+  const KeyPoseMethod m = options.method;
+  if (m != KeyPoseMethod::kUniform) {
+    EmbeddingOptions embedding = options.embedding;
+    embedding.method = curve_of(m);
+    out.embedding = embed(aspects, embedding);
+  }
+  if (!paper_selection(m) && k <= 0) throw InputError(std::string(key_pose_method_name(m)) + " needs --poses K");
+  switch (m) {
+    case KeyPoseMethod::kUniform: out.ranking = select_uniform(n, k); break;
+    case KeyPoseMethod::kSimplify: out.ranking = select_by_simplification(out.embedding.points, k); break;
+    case KeyPoseMethod::kKmedoids: out.ranking = select_kmedoids(out.embedding.points, k, options.embedding.seed); break;
+    default: out.ranking = select_key_poses(out.embedding.points, selection); break;
+  }
+  for (const RankedPose& p : out.ranking.poses) {
+    const int frame = aspects.frames[p.index];
+    out.poses.push_back({p.rank, frame, frame * clip.motion.frame_time, p.score, p.index});
+  }
+  return out;
+}
+
+}  // namespace synopsis

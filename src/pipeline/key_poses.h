@@ -1,0 +1,61 @@
+// key_poses.h — the whole analysis, clip in, ranked key poses out.
+//
+// find_key_poses() runs the stages in order — aspects (4.1), affinity matrices (4.2), embedding
+// (4.3), selection (5) — and maps the result back to the file's frames. It is what `synopsis
+// select`, `synopsis eval` and the renderer call; nothing here does work of its own beyond
+// choosing which curve a method selects on and converting between file and analysis frames.
+//
+// Methods:
+//   rmds, mds, classical, pca, raw   the paper's selection (Eq. 6-8) on that embedding's curve
+//   uniform                          k evenly spaced poses (no curve needed)
+//   simplify                         Ramer-Douglas-Peucker on the raw curve (Lim & Thalmann 2001)
+//   kmedoids                         k-medoids cluster representatives on the raw curve
+// Frames are 0-based indices into the file's motion section; priors are given in file frames
+// and snap to the nearest analysis frame.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "aspects/aspects.h"
+#include "embedding/embedding.h"
+#include "motion/clip.h"
+#include "selection/selection.h"
+
+namespace synopsis {
+
+enum class KeyPoseMethod { kRmds, kMds, kClassical, kPca, kRaw, kUniform, kSimplify, kKmedoids };
+const char* key_pose_method_name(KeyPoseMethod method);
+// Parses a method name; InputError listing the valid names otherwise.
+KeyPoseMethod parse_key_pose_method(const std::string& name);
+std::vector<KeyPoseMethod> all_key_pose_methods();
+
+struct KeyPoseOptions {
+  KeyPoseMethod method = KeyPoseMethod::kRmds;
+  AspectOptions aspects;
+  EmbeddingOptions embedding;    // method and dims come from here for the curve methods
+  SelectionOptions selection;    // poses / threshold / delta / gamma in analysis frames
+  std::vector<int> prior_frames; // file frames, picked first
+  double delta_seconds = 0.0;    // > 0 overrides selection.delta (converted to analysis frames)
+  double gamma_seconds = 0.0;    // > 0 overrides selection.gamma
+};
+
+struct KeyPose {
+  int rank = 0;
+  int frame = 0;        // file frame
+  double time = 0.0;    // frame x the file's frame time
+  double score = 0.0;
+  int index = 0;        // analysis frame
+};
+
+struct KeyPoseResult {
+  std::vector<KeyPose> poses;  // by rank
+  Aspects aspects;             // the analysis frames and what went in
+  Embedding embedding;         // empty points for uniform
+  Ranking ranking;             // the selection's own output (windows, r, C-bar)
+};
+
+// Throws InputError for requests that cannot be met.
+KeyPoseResult find_key_poses(const Clip& clip, const KeyPoseOptions& options);
+
+}  // namespace synopsis

@@ -1,0 +1,71 @@
+#include "pipeline/evaluation.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "test_paths.h"
+#include "util/error.h"
+
+namespace synopsis {
+namespace {
+
+TEST(MatchedMoments, CountsOneToOneWithinTheTolerance) {
+  EXPECT_EQ(matched_moments({1.0, 2.0}, {1.05, 2.2}, 0.1), 1);
+  EXPECT_EQ(matched_moments({1.0, 2.0}, {1.05, 1.95}, 0.1), 2);
+  // One pick cannot explain two moments 0.2 s apart.
+  EXPECT_EQ(matched_moments({1.1}, {1.0, 1.2}, 0.1), 1);
+  EXPECT_EQ(matched_moments({1.0, 1.2}, {1.0, 1.2}, 0.1), 2);
+  // The greedy choice would waste the middle pick: a maximum matching does not.
+  EXPECT_EQ(matched_moments({1.05, 1.15}, {1.0, 1.1}, 0.1), 2);
+  EXPECT_EQ(matched_moments({1.09, 1.0}, {1.0, 1.19}, 0.1), 2);
+  EXPECT_EQ(matched_moments({}, {1.0}, 0.1), 0);
+  EXPECT_EQ(matched_moments({1.1}, {1.0}, 0.1), 1);  // exactly at the tolerance counts
+}
+
+TEST(RandomMatchedMoments, IsTheChanceLevel) {
+  std::vector<double> times;
+  for (int i = 0; i < 100; ++i) times.push_back(i * 0.1);  // 10 s at 10 fps
+  // One moment, one pick, tolerance 0.1 s: 3 of the 100 frames catch it.
+  EXPECT_NEAR(random_matched_moments(times, {5.0}, 1, 0.1, 4000, 3), 0.03, 0.01);
+  // Every frame picked catches everything.
+  EXPECT_DOUBLE_EQ(random_matched_moments(times, {1.0, 5.0}, 100, 0.1, 3), 2.0);
+  EXPECT_EQ(random_matched_moments(times, {5.0}, 5, 0.1, 50, 7), random_matched_moments(times, {5.0}, 5, 0.1, 50, 7));
+}
+
+TEST(Annotations, ResolvesClipPathsAgainstTheFile) {
+  const auto dir = testing::scratch_dir("annotations");
+  std::ofstream(dir / "a.json") << R"({"tolerance": 0.2, "clips": [{"clip": "sub/x.bvh", "split": "test",
+      "moments": [{"frame": 3, "label": "apex"}]}]})";
+  const Annotations a = read_annotations((dir / "a.json").string());
+  EXPECT_DOUBLE_EQ(a.tolerance, 0.2);
+  ASSERT_EQ(a.clips.size(), 1u);
+  EXPECT_EQ(a.clips[0].clip, (dir / "sub/x.bvh").string());
+  EXPECT_EQ(a.clips[0].split, "test");
+  ASSERT_EQ(a.clips[0].moments.size(), 1u);
+  EXPECT_EQ(a.clips[0].moments[0].frame, 3);
+  EXPECT_EQ(a.clips[0].moments[0].label, "apex");
+}
+
+TEST(Annotations, RejectsMalformedFiles) {
+  const auto dir = testing::scratch_dir("annotations_bad");
+  for (const std::string text : {"{", "[]", R"({"clips": []})", R"({"clips": [{"clip": "x.bvh"}]})",
+                                 R"({"clips": [{"clip": "x.bvh", "moments": [{"frame": -1}]}]})",
+                                 R"({"clips": [{"clip": "x.bvh", "moments": []}]})", R"({"tolerance": 0, "clips": []})"}) {
+    std::ofstream(dir / "bad.json") << text;
+    EXPECT_THROW(read_annotations((dir / "bad.json").string()), InputError) << text;
+  }
+  EXPECT_THROW(read_annotations((dir / "missing.json").string()), InputError);
+}
+
+TEST(Annotations, TheShippedFileReads) {
+  const Annotations a = read_annotations(testing::source_path("tests/annotations/cmu_key_moments.json"));
+  EXPECT_GE(a.clips.size(), 6u);
+  for (const AnnotatedClip& c : a.clips) {
+    EXPECT_TRUE(c.split == "development" || c.split == "test") << c.clip;
+    EXPECT_FALSE(c.moments.empty()) << c.clip;
+  }
+}
+
+}  // namespace
+}  // namespace synopsis

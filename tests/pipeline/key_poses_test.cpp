@@ -1,0 +1,95 @@
+#include "pipeline/key_poses.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "test_paths.h"
+#include "util/error.h"
+
+namespace synopsis {
+namespace {
+
+const Clip& walk() {
+  static const Clip clip = load_clip(testing::shared_mocap("cmu_02_01_walk.bvh"));
+  return clip;
+}
+
+KeyPoseOptions poses(int k, KeyPoseMethod method = KeyPoseMethod::kRmds) {
+  KeyPoseOptions o;
+  o.method = method;
+  o.selection.poses = k;
+  return o;
+}
+
+TEST(KeyPoses, MethodNamesRoundTrip) {
+  for (KeyPoseMethod m : all_key_pose_methods()) EXPECT_EQ(parse_key_pose_method(key_pose_method_name(m)), m);
+  EXPECT_EQ(all_key_pose_methods().size(), 8u);
+  try {
+    parse_key_pose_method("best");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rmds|mds|classical|pca|raw|uniform|simplify|kmedoids"), std::string::npos);
+  }
+}
+
+TEST(KeyPoses, EveryMethodGivesKDistinctFileFramesOfMotion) {
+  for (KeyPoseMethod m : all_key_pose_methods()) {
+    const KeyPoseResult r = find_key_poses(walk(), poses(6, m));
+    ASSERT_EQ(r.poses.size(), 6u) << key_pose_method_name(m);
+    std::set<int> frames;
+    for (size_t i = 0; i < r.poses.size(); ++i) {
+      const KeyPose& p = r.poses[i];
+      EXPECT_EQ(p.rank, static_cast<int>(i) + 1);
+      EXPECT_EQ(p.frame, r.aspects.frames[p.index]);
+      EXPECT_GE(p.frame, 1) << "the reference T-pose is never a key pose";
+      EXPECT_DOUBLE_EQ(p.time, p.frame * walk().motion.frame_time);
+      EXPECT_TRUE(std::isfinite(p.score));
+      frames.insert(p.frame);
+    }
+    EXPECT_EQ(frames.size(), 6u) << key_pose_method_name(m);
+  }
+}
+
+TEST(KeyPoses, TheRankingIsAHierarchy) {
+  KeyPoseOptions seven = poses(7), three = poses(3);
+  seven.gamma_seconds = three.gamma_seconds = 0.4;  // fixed windows: rankings nest across runs
+  const KeyPoseResult a = find_key_poses(walk(), seven), b = find_key_poses(walk(), three);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(a.poses[i].frame, b.poses[i].frame) << i;
+}
+
+TEST(KeyPoses, PriorsComeFirstSnappedToAnalysisFrames) {
+  KeyPoseOptions o = poses(4);
+  o.prior_frames = {100, 202};
+  const KeyPoseResult r = find_key_poses(walk(), o);
+  // Analysis frames are 1, 5, 9, ...: 100 snaps to 101 and 202 to 201.
+  EXPECT_EQ(r.poses[0].frame, 101);
+  EXPECT_EQ(r.poses[1].frame, 201);
+}
+
+TEST(KeyPoses, SameInputSameAnswer) {
+  const KeyPoseResult a = find_key_poses(walk(), poses(5)), b = find_key_poses(walk(), poses(5));
+  for (size_t i = 0; i < a.poses.size(); ++i) {
+    EXPECT_EQ(a.poses[i].frame, b.poses[i].frame);
+    EXPECT_EQ(a.poses[i].score, b.poses[i].score);
+  }
+}
+
+TEST(KeyPoses, RequestsThatCannotBeMetAreInputErrors) {
+  EXPECT_THROW(find_key_poses(walk(), poses(1000)), InputError);
+  KeyPoseOptions prior = poses(3);
+  prior.prior_frames = {344};
+  EXPECT_THROW(find_key_poses(walk(), prior), InputError);
+  prior.prior_frames = {100, 101};  // one analysis frame
+  EXPECT_THROW(find_key_poses(walk(), prior), InputError);
+  prior.prior_frames = {0};  // the reference T-pose
+  EXPECT_THROW(find_key_poses(walk(), prior), InputError);
+  KeyPoseOptions dims = poses(3);
+  dims.embedding.dims = 100000;
+  EXPECT_THROW(find_key_poses(walk(), dims), InputError);
+  EXPECT_THROW(find_key_poses(walk(), poses(0, KeyPoseMethod::kUniform)), InputError);
+}
+
+}  // namespace
+}  // namespace synopsis
