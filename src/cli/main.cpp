@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   synopsis::cli::add_info_command(app);
   synopsis::cli::add_aspects_command(app);
+  synopsis::cli::add_select_command(app);
+  synopsis::cli::add_eval_command(app);
   for (CLI::App* sub : app.get_subcommands({})) sub->set_version_flag("--version", "synopsis " SYNOPSIS_VERSION);
 
   try {

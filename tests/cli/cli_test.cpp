@@ -49,7 +49,7 @@ const std::string kWalk = testing::shared_mocap("cmu_02_01_walk.bvh");
 const std::string kAmc = testing::shared_mocap("cmu_131_04_start_hop_stop.amc");
 
 TEST(Cli, HelpAndVersionOnEveryCommand) {
-  for (const std::string sub : {"", "info ", "aspects "}) {
+  for (const std::string sub : {"", "info ", "aspects ", "select ", "eval "}) {
     const Result help = run(sub + "--help");
     EXPECT_EQ(help.exit_code, 0) << sub;
     EXPECT_NE(help.out.find("Usage"), std::string::npos) << sub;
@@ -161,6 +161,66 @@ TEST(Cli, DefaultClipHeatmapsMatchTheGolden) {
   if (cmp.nfail > 0) OIIO::ImageBufAlgo::absdiff(made, golden).write((dir / "diff.png").string());
   EXPECT_LT(cmp.meanerror, 0.5 / 255) << "see " << (dir / "diff.png");
   EXPECT_LT(cmp.nfail, made.spec().image_pixels() / 1000) << "see " << (dir / "diff.png");
+}
+
+TEST(Cli, SelectJsonHasTheDocumentedShape) {
+  const Result r = run("select " + kWalk + " --poses 4 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["clip"], kWalk);
+  EXPECT_EQ(j["frames"], 344);
+  EXPECT_NEAR(j["frame_time"].get<double>(), 1.0 / 120, 1e-6);
+  EXPECT_EQ(j["method"], "rmds");
+  EXPECT_GE(j["dims"].get<int>(), 5);
+  EXPECT_GT(j["stress"].get<double>(), 0.0);
+  ASSERT_EQ(j["poses"].size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    const auto& p = j["poses"][i];
+    EXPECT_EQ(p["rank"], i + 1);
+    EXPECT_NEAR(p["time"].get<double>(), p["frame"].get<int>() * j["frame_time"].get<double>(), 1e-9);
+    EXPECT_GE(p["frame"].get<int>(), 1);
+  }
+  const Result uniform = run("select " + kWalk + " --poses 3 --method uniform --json");
+  ASSERT_EQ(uniform.exit_code, 0) << uniform.err;
+  EXPECT_TRUE(nlohmann::json::parse(uniform.out)["stress"].is_null());
+}
+
+TEST(Cli, SelectRefusesRequestsThatCannotBeMet) {
+  for (const std::string args : {"--poses 0", "--poses 5000", "--method best", "--prior 9999", "--dims 0",
+                                 "--poses 3 --threshold 0.1"}) {
+    const Result r = run("select " + kWalk + " " + args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+  }
+}
+
+TEST(Cli, SelectDrawsItsFigures) {
+  const fs::path dir = testing::scratch_dir("cli_select_plot");
+  const Result r = run("select " + kWalk + " --poses 4 --plot " + (dir / "plot.png").string() + " --sheet " +
+                       (dir / "sheet.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const std::string f : {"plot.png", "sheet.png"}) {
+    auto in = OIIO::ImageInput::open((dir / f).string());
+    ASSERT_TRUE(in) << f;
+    EXPECT_GT(in->spec().width, 400) << f;
+  }
+}
+
+TEST(Cli, EvalScoresAnnotatedMoments) {
+  const fs::path dir = testing::scratch_dir("cli_eval");
+  std::ofstream(dir / "notes.json") << R"({"tolerance": 0.1, "clips": [{"clip": ")" << kWalk
+                                    << R"(", "split": "development", "moments": [{"frame": 77}, {"frame": 210}]}]})";
+  const Result r = run("eval " + (dir / "notes.json").string() + " --methods uniform,rmds --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out.substr(r.out.find("\n[")));
+  ASSERT_EQ(j.size(), 1u);
+  EXPECT_EQ(j[0]["k"], 4);
+  for (const std::string m : {"uniform", "rmds"}) {
+    const int hits = j[0]["methods"][m]["hits"].get<int>();
+    EXPECT_GE(hits, 0);
+    EXPECT_LE(hits, 2);
+  }
+  EXPECT_EQ(run("eval " + (dir / "missing.json").string()).exit_code, 2);
 }
 
 }  // namespace
