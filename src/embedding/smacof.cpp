@@ -29,6 +29,7 @@ using MatrixMap = Eigen::Map<Eigen::MatrixXd, Eigen::Aligned16>;
 
 constexpr int kRowBlocks = 32;  // pieces of the triangle, fixed whatever the thread count
 constexpr int kTile = 128;      // rows per piece of a product with V^+
+constexpr int kConvergenceWindow = 5;  // iterations over which progress is judged
 
 // The pairs i < j, numbered row by row: row i holds (i, i+1) ... (i, N-1). A matrix's row i of
 // the triangle is its column i below the diagonal (the matrices are symmetric), which Eigen's
@@ -514,7 +515,8 @@ SmacofResult Smacof::run(Eigen::MatrixXd x, const SmacofOptions& options) {
   }
   const double best_scale = g / sum_e2_;
   SmacofResult result;
-  double previous = std::sqrt(std::max(0.0, 1.0 - g * g / (norm_ * sum_e2_)));
+  const double start = std::sqrt(std::max(0.0, 1.0 - g * g / (norm_ * sum_e2_)));
+  double previous = start;
   Anderson anderson;
   while (result.iterations < options.max_iterations) {
     const Eigen::MatrixXd step = guttman(x);
@@ -539,7 +541,10 @@ SmacofResult Smacof::run(Eigen::MatrixXd x, const SmacofOptions& options) {
     x = std::move(next);
     ++result.iterations;
     result.history.push_back(current);
-    if (previous - current <= options.tolerance * previous) {
+    // Extrapolated steps gain unevenly, so progress is judged over the last few.
+    const int window = std::min(result.iterations, kConvergenceWindow);
+    const double before = window == result.iterations ? start : result.history[result.iterations - 1 - window];
+    if (before - current <= window * options.tolerance * before) {
       result.converged = true;
       break;
     }

@@ -47,8 +47,9 @@
 //   stress      the same pooled over matrices, sqrt(sum_k sum w (dfit_k - e)^2 / (K sum w e^2));
 //               for one matrix it is the last history value, once converged
 // A matrix that is 0 on every pair of weight > 0 (an aspect that never moves) has nothing to fit:
-// it is left out and reports 0. Convergence: the history value fell by less than `tolerance`
-// times itself in the last iteration.
+// it is left out and reports 0. Convergence: over the last min(5, iterations) iterations the
+// history value fell by less than `tolerance` times itself per iteration (extrapolated steps
+// gain unevenly, so one step alone says little).
 //
 // Start: `initial` (e.g. classical_mds of the mean matrix). G(aX) = G(X), so it is used as it is,
 // its stress judged at its best scale (smacof's first step). A column of 0 stays 0.
@@ -79,7 +80,7 @@ namespace synopsis {
 
 struct SmacofOptions {
   bool metric = false;      // true: disparities are the dissimilarities, scaled
-  double tolerance = 1e-6;  // stop when the history value falls by less than this fraction
+  double tolerance = 1e-6;  // stop when the history value falls by less than this fraction a step
   int max_iterations = 300;
 };
 

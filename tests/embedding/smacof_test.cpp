@@ -239,9 +239,11 @@ TEST(Smacof, ConvergesBeforeTheCapOnANormalProblem) {
     const SmacofResult r = smacof(views, classical_mds(views[0], 4), {.metric = metric});
     EXPECT_TRUE(r.converged) << metric;
     EXPECT_LT(r.iterations, 300) << metric;
+    // Stopped because the last 5 iterations gained less than 1e-6 of the stress each.
     const size_t t = r.history.size() - 1;
-    ASSERT_GE(t, 1u);
-    EXPECT_LE(r.history[t - 1] - r.history[t], 1e-6 * r.history[t - 1]);
+    ASSERT_GE(t, 5u);
+    EXPECT_LE(r.history[t - 5] - r.history[t], 5e-6 * r.history[t - 5]);
+    EXPECT_GT(r.history[t - 6] - r.history[t - 1], 5e-6 * r.history[t - 6]);
   }
 }
 
