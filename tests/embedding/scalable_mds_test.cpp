@@ -152,7 +152,8 @@ TEST(ScalableMds, DeterministicForASeedWhateverTheThreadCount) {
   EXPECT_EQ(one.stress.overall, two.stress.overall);
   EXPECT_EQ(one.stress.by_dimension, two.stress.by_dimension);
   EXPECT_NE(one.points, other.points);
-  EXPECT_NEAR(*other.stress.overall, *one.stress.overall, 0.1 * *one.stress.overall);
+  // Another seed, another sample of pairs, as good a fit (both near 0 here: compare absolutely).
+  EXPECT_NEAR(*other.stress.overall, *one.stress.overall, 0.1 * *one.stress.overall + 1e-6);
 }
 
 // The documented factor: on a real clip, the scalable scheme's stress over all pairs is within
