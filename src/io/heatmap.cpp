@@ -10,6 +10,7 @@
 #include <numbers>
 #include <vector>
 
+#include "io/figure.h"
 #include "io/colormap.h"
 #include "io/png.h"
 #include "util/error.h"
@@ -18,17 +19,10 @@ namespace synopsis {
 
 namespace {
 
+using namespace figure;
+
 constexpr int P = kHeatmapPlotSize;
 constexpr int kColorbarGap = 16, kColorbarWidth = 16;
-constexpr char kFont[] = "DejaVu Sans";
-constexpr double kInk = 0.12;  // text and lines: near black, softer on white
-
-struct CairoDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, CairoDeleter>;
-using Context = std::unique_ptr<cairo_t, CairoDeleter>;
 
 // ---- Values to colours
 
@@ -88,24 +82,10 @@ Surface color_surface(int width, int height, F value) {
 
 // ---- Text and ticks
 
-std::string fixed(double v, int decimals) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, decimals);
-  return std::string(buffer, r.ptr);
-}
-
 std::string significant(double v, int digits) {
   char buffer[32];
   const auto r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::general, digits);
   return std::string(buffer, r.ptr);
-}
-
-// 1, 2 or 5 times a power of ten, giving about `count` steps over `span`.
-double nice_step(double span, int count) {
-  const double raw = span / count;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  const double r = raw / magnitude;
-  return (r < 1.5 ? 1.0 : r < 3.5 ? 2.0 : r < 7.5 ? 5.0 : 10.0) * magnitude;
 }
 
 int decimals_for(double step) { return std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9))); }
@@ -136,40 +116,6 @@ std::vector<Tick> time_ticks(int n, const HeatmapTime& time) {
 
 std::string time_caption(const HeatmapTime& time) {
   return time.seconds_per_sample > 0.0 ? "time (s) from frame " + std::to_string(time.first_frame) : "frame";
-}
-
-void set_font(cairo_t* cr, double size, bool bold = false) {
-  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-}
-
-// Draws s with the point (ax, ay) of its ink box at (x, y): (0, 0) top-left, (0.5, 0.5) centre.
-void text(cairo_t* cr, const std::string& s, double x, double y, double ax, double ay) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  cairo_move_to(cr, std::round(x - e.x_bearing - ax * e.width), std::round(y - e.y_bearing - ay * e.height));
-  cairo_show_text(cr, s.c_str());
-}
-
-void vertical_text(cairo_t* cr, const std::string& s, double x, double y) {
-  cairo_save(cr);
-  cairo_translate(cr, x, y);
-  cairo_rotate(cr, -std::numbers::pi / 2);
-  text(cr, s, 0, 0, 0.5, 0.5);
-  cairo_restore(cr);
-}
-
-// A 1-pixel line between pixel centres, crisp on the pixel grid.
-void line(cairo_t* cr, double x0, double y0, double x1, double y1) {
-  cairo_move_to(cr, std::floor(x0) + 0.5, std::floor(y0) + 0.5);
-  cairo_line_to(cr, std::floor(x1) + 0.5, std::floor(y1) + 0.5);
-  cairo_stroke(cr);
-}
-
-// The outline just outside a w x h box at (x, y), so it never covers the box's own pixels.
-void frame(cairo_t* cr, double x, double y, double w, double h) {
-  cairo_rectangle(cr, x - 0.5, y - 0.5, w + 1, h + 1);
-  cairo_stroke(cr);
 }
 
 // ---- One panel

@@ -9,6 +9,7 @@
 #include <memory>
 #include <numbers>
 
+#include "io/figure.h"
 #include "io/png.h"
 #include "util/error.h"
 
@@ -16,18 +17,11 @@ namespace synopsis {
 
 namespace {
 
-constexpr char kFont[] = "DejaVu Sans";
-constexpr double kInk = 0.12;  // text and frames: near black, softer on white
+using namespace figure;
+
 constexpr Rgb8 kRColour{31, 84, 160};
 constexpr double kGrid = 0.9;
 constexpr double kPickRadius = 4.5;
-
-struct CairoDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, CairoDeleter>;
-using Context = std::unique_ptr<cairo_t, CairoDeleter>;
 
 void set_colour(cairo_t* cr, Rgb8 c, double alpha = 1.0) {
   cairo_set_source_rgba(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0, alpha);
@@ -49,42 +43,12 @@ Rgb8 time_colour(double t) {
 
 // ---- Lines
 
-// A 1-pixel line between pixel centres, crisp on the pixel grid.
-void line(cairo_t* cr, double x0, double y0, double x1, double y1) {
-  cairo_move_to(cr, std::floor(x0) + 0.5, std::floor(y0) + 0.5);
-  cairo_line_to(cr, std::floor(x1) + 0.5, std::floor(y1) + 0.5);
-  cairo_stroke(cr);
-}
-
-// The outline just outside a w x h box at (x, y), so it never covers the box's own pixels.
-void frame(cairo_t* cr, double x, double y, double w, double h) {
-  cairo_rectangle(cr, x - 0.5, y - 0.5, w + 1, h + 1);
-  cairo_stroke(cr);
-}
-
 // ---- Text
-
-std::string fixed(double v, int decimals) {
-  char buffer[32];
-  const auto r = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, decimals);
-  return std::string(buffer, r.ptr);
-}
-
-void set_font(cairo_t* cr, double size, bool bold = false) {
-  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-}
 
 struct Box {
   double x0, y0, x1, y1;
   bool overlaps(const Box& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
 };
-
-double text_width(cairo_t* cr, const std::string& s) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  return e.width;
-}
 
 // The ink box of s drawn with its point (ax, ay) at (x, y): (0, 0) top-left, (0.5, 0.5) centre.
 Box text_box(cairo_t* cr, const std::string& s, double x, double y, double ax, double ay) {
@@ -92,21 +56,6 @@ Box text_box(cairo_t* cr, const std::string& s, double x, double y, double ax, d
   cairo_text_extents(cr, s.c_str(), &e);
   const double left = std::round(x - ax * e.width), top = std::round(y - ay * e.height);
   return {left, top, left + e.width, top + e.height};
-}
-
-void text(cairo_t* cr, const std::string& s, double x, double y, double ax, double ay) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  cairo_move_to(cr, std::round(x - e.x_bearing - ax * e.width), std::round(y - e.y_bearing - ay * e.height));
-  cairo_show_text(cr, s.c_str());
-}
-
-void vertical_text(cairo_t* cr, const std::string& s, double x, double y) {
-  cairo_save(cr);
-  cairo_translate(cr, x, y);
-  cairo_rotate(cr, -std::numbers::pi / 2);
-  text(cr, s, 0, 0, 0.5, 0.5);
-  cairo_restore(cr);
 }
 
 // Ink text with a white halo, so that it stays readable over lines and bars.
@@ -181,14 +130,6 @@ void draw_picks(cairo_t* cr, const std::vector<Eigen::Vector2d>& points, const B
 }
 
 // ---- Ticks
-
-// 1, 2 or 5 times a power of ten, giving about `count` steps over `span`.
-double nice_step(double span, int count) {
-  const double raw = span / count;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  const double r = raw / magnitude;
-  return (r < 1.5 ? 1.0 : r < 3.5 ? 2.0 : r < 7.5 ? 5.0 : 10.0) * magnitude;
-}
 
 int decimals_for(double step) { return std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9))); }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <numeric>
 
+#include "io/figure.h"
 #include "io/png.h"
 #include "util/error.h"
 
@@ -15,17 +16,10 @@ namespace synopsis {
 
 namespace {
 
-constexpr char kFont[] = "DejaVu Sans";
-constexpr double kInk = 0.12;
+using namespace figure;
+
 constexpr double kSideColours[3][3] = {
     {kInk, kInk, kInk}, {31 / 255.0, 119 / 255.0, 180 / 255.0}, {230 / 255.0, 110 / 255.0, 20 / 255.0}};
-
-struct CairoDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-using Surface = std::unique_ptr<cairo_surface_t, CairoDeleter>;
-using Context = std::unique_ptr<cairo_t, CairoDeleter>;
 
 Context canvas(cairo_surface_t* surface) {
   Context cr(cairo_create(surface));
@@ -35,17 +29,6 @@ Context canvas(cairo_surface_t* surface) {
   cairo_set_font_options(cr.get(), options);
   cairo_font_options_destroy(options);
   return cr;
-}
-
-void set_font(cairo_t* cr, double size, bool bold = false) {
-  cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
-  cairo_set_font_size(cr, size);
-}
-
-double text_width(cairo_t* cr, const std::string& s) {
-  cairo_text_extents_t e;
-  cairo_text_extents(cr, s.c_str(), &e);
-  return e.width;
 }
 
 // s centred on x, its ink's vertical middle at y.
