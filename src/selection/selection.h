@@ -54,7 +54,8 @@
 //          the polling resolution". The paper also lets gamma grow with N / K; measured on the
 //          development clips (synopsis eval, README) that spread the picks away from action
 //          that is concentrated in time (a hop's five key moments lie within 0.9 s) and caught
-//          71% of the annotated moments against 87% without it, so gamma does not depend on K:
+//          84% of the annotated moments against 87% without it (58% against 75% on the held-out
+//          test clips), so gamma does not depend on K:
 //          rankings with automatic windows nest across runs.
 //
 // Cost: O(N d delta) for Eq. 6 (in parallel), O(N) a pick. 2,000 frames in 6-D take 0.5-3 ms
