@@ -31,7 +31,6 @@ std::string describe(const Aspect& aspect) { return std::string("aspect '") + as
 void validate(const Aspect& aspect) {
   const Eigen::MatrixXd& x = aspect.features;
   if (x.rows() == 0) throw InputError(describe(aspect) + ": no analysis frames");
-  if (x.cols() == 0) throw InputError(describe(aspect) + ": no features (no joint of the skeleton has this aspect)");
   std::vector<int> owners(static_cast<size_t>(x.cols()), 0);
   for (const FeatureBlock& b : aspect.blocks) {
     SYNOPSIS_CHECK(b.width > 0 && b.first_column >= 0 && b.first_column + b.width <= x.cols());
@@ -80,6 +79,11 @@ Eigen::MatrixXf fresh_matrix(int n) {
 AspectDistance::AspectDistance(const Aspect& aspect, const AffinityOptions& options)
     : frames_(static_cast<int>(aspect.features.rows())), time_window_(options.time_window) {
   validate(aspect);
+  if (aspect.features.cols() == 0) {  // left out: distance 0 everywhere
+    euclidean_.resize(frames_, 0);
+    quaternions_.resize(frames_, 0);
+    return;
+  }
   const Eigen::MatrixXd x = aligned_features(aspect);
   const Eigen::RowVectorXd mean = x.colwise().mean();
   const Eigen::RowVectorXd variance = (x.rowwise() - mean).colwise().squaredNorm() / frames_;

@@ -30,8 +30,11 @@
 // Determinism: the dense matrix is cut into fixed 128-frame tiles whatever the thread count, and
 // Eigen's own threading is off in this stage, so 1 thread or many give the same bytes.
 //
-// Errors: an aspect with no frames or no columns, or with a value that is not finite, throws
-// InputError naming the aspect (it comes from the user's clip). Blocks that do not cover the
+// An aspect with no columns (every joint weighed 0: the user left the aspect out) has distance 0
+// everywhere, like an aspect that never moves; the embedding then leaves it out.
+//
+// Errors: an aspect with no frames, or with a value that is not finite, throws InputError naming
+// the aspect (it comes from the user's clip). Blocks that do not cover the
 // columns exactly once, a quaternion block not 4 wide, or a negative weight fail SYNOPSIS_CHECK
 // (blocks come from compute_aspects).
 #pragma once

@@ -166,6 +166,8 @@ Aspects compute_aspects(const Skeleton& skeleton, const Motion& motion, const As
       spd.features(k, b.first_column) = angle / ((after - before) * dt);
     }
   }
+  if (std::all_of(out.aspects.begin(), out.aspects.end(), [](const Aspect& a) { return a.blocks.empty(); }))
+    throw InputError("joint weights leave nothing to analyse: every joint weighs 0 in every aspect");
   return out;
 }
 

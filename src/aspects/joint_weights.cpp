@@ -93,7 +93,13 @@ JointWeights joint_weights(const Skeleton& skeleton, const JointWeightOverrides&
   w.per_aspect[static_cast<int>(AspectKind::kAngularSpeeds)] = lever;
 
   auto apply = [&](const std::map<std::string, double>& m, int aspect) {
+    if (const auto every = m.find("*"); every != m.end()) {
+      if (!std::isfinite(every->second) || every->second < 0)
+        throw InputError("joint weights: weight of '*' must be a finite number >= 0");
+      std::fill(w.per_aspect[aspect].begin(), w.per_aspect[aspect].end(), every->second);
+    }
     for (const auto& [name, value] : m) {
+      if (name == "*") continue;
       const int j = skeleton.find(name);
       if (j < 0) throw InputError("joint weights: no joint named '" + name + "' in the skeleton");
       if (!std::isfinite(value) || value < 0)

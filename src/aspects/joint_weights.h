@@ -26,7 +26,8 @@ inline constexpr std::array<AspectKind, kAspectCount> kAllAspects = {
 const char* aspect_name(AspectKind kind);  // "positions", "angles", "velocities", "angular_speeds"
 
 // Joint name -> weight, per aspect. A joint named in `all` applies to every aspect; a per-aspect
-// entry wins over `all`.
+// entry wins over `all`. The name "*" stands for every joint (named entries beside it win), so
+// {"velocities": {"*": 0}} leaves the velocity aspect out of the analysis.
 struct JointWeightOverrides {
   std::map<std::string, double> all;
   std::array<std::map<std::string, double>, kAspectCount> per_aspect;

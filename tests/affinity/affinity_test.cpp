@@ -137,9 +137,14 @@ TEST(Affinity, MatricesOfAllAspectsInKindOrder) {
   EXPECT_NE(matrices[0], matrices[1]);
 }
 
+TEST(Affinity, AnAspectLeftOutHasZeroDistances) {
+  const Aspect none = make_aspect(Eigen::MatrixXd(5, 0), {});
+  EXPECT_EQ(AspectDistance(none)(1, 3), 0.0);
+  EXPECT_EQ(affinity_matrix(none), Eigen::MatrixXf::Zero(5, 5));
+}
+
 TEST(Affinity, EmptyAspectsAreInputErrors) {
   EXPECT_THROW(AspectDistance(make_aspect(Eigen::MatrixXd(0, 3), {euclidean(0, 3)})), InputError);
-  EXPECT_THROW(AspectDistance(make_aspect(Eigen::MatrixXd(5, 0), {})), InputError);
   Eigen::MatrixXd x = Eigen::MatrixXd::Zero(4, 3);
   x(2, 1) = std::numeric_limits<double>::quiet_NaN();
   try {

@@ -147,6 +147,15 @@ TEST(Aspects, ZeroWeightJointsAreLeftOut) {
   EXPECT_EQ(a[AspectKind::kPositions].features.cols(), 6);
 }
 
+TEST(Aspects, AllWeightsZeroIsAnInputError) {
+  const Rig r = sliding_arm(1.0);
+  AspectOptions o = exact();
+  o.weight_overrides.all["*"] = 0.0;
+  EXPECT_THROW(compute_aspects(r.skeleton, r.motion, o), InputError);
+  o.weight_overrides.per_aspect[static_cast<int>(AspectKind::kAngles)]["*"] = 1.0;
+  EXPECT_EQ(compute_aspects(r.skeleton, r.motion, o)[AspectKind::kPositions].blocks.size(), 0u);
+}
+
 TEST(Aspects, RejectsRequestsThatCannotBeMet) {
   const Rig r = sliding_arm(1.0);
   AspectOptions o = exact();

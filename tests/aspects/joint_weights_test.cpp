@@ -55,6 +55,15 @@ TEST(JointWeights, OverridesReplaceTheRulePerAspect) {
   EXPECT_DOUBLE_EQ(w[AspectKind::kAngularSpeeds][4], 3.0);
 }
 
+TEST(JointWeights, AStarStandsForEveryJoint) {
+  JointWeightOverrides o;
+  o.per_aspect[static_cast<int>(AspectKind::kVelocities)]["*"] = 0.0;
+  o.per_aspect[static_cast<int>(AspectKind::kVelocities)]["d"] = 2.0;
+  const JointWeights w = joint_weights(chain(), o);
+  EXPECT_EQ(w[AspectKind::kVelocities], (std::vector<double>{0, 0, 0, 0, 2.0}));
+  EXPECT_DOUBLE_EQ(w[AspectKind::kPositions][0], 1.0);
+}
+
 TEST(JointWeights, AnOverrideNamingNoJointIsAnInputError) {
   JointWeightOverrides o;
   o.all["elbow"] = 1.0;
