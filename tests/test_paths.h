@@ -1,7 +1,10 @@
-// test_paths.h — where tests find the repository's data and the shared development clips.
+// test_paths.h — where tests find the repository's data and the shared development clips, and
+// the small file helpers they share.
 #pragma once
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <unistd.h>
 
@@ -20,6 +23,14 @@ inline std::filesystem::path scratch_dir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// The whole content of a file, as bytes (empty if it cannot be read).
+inline std::string slurp(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
 }
 
 }  // namespace synopsis::testing

@@ -24,12 +24,7 @@ struct Result {
   std::string out, err;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 Result run(const std::string& args) {
   static const fs::path dir = testing::scratch_dir("cli_run");

@@ -42,12 +42,7 @@ Png read_png(const fs::path& path) {
   return png;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 // 42 samples, 10 pixels each: background 1, zero diagonal, one hot block (rows 30-39, columns 2-11
 // and its mirror) of 5 — 11% of entries, so the 99th percentile is 5 and the block is full scale.

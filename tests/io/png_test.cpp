@@ -39,12 +39,7 @@ ReadBack read_back(const fs::path& path) {
   return r;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 // A 3 x 2 gradient whose every byte differs, so a swapped channel or row shows.
 std::vector<uint8_t> gradient(int channels) {

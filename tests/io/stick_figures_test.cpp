@@ -44,12 +44,7 @@ Png read_png(const fs::path& path) {
   return png;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 bool is(Grey c, int r, int g, int b, int tolerance = 2) {
   return std::abs(c.r - r) <= tolerance && std::abs(c.g - g) <= tolerance && std::abs(c.b - b) <= tolerance;
