@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <string>
 #include <utility>
 
@@ -122,6 +123,20 @@ std::array<double, K> spread(const Values& values, const std::array<bool, K>& mo
   return out;
 }
 
+// Independent normal coordinates with the same overall size as `like`. The draws are made by hand
+// from the raw 64-bit stream: std::normal_distribution may differ between standard libraries.
+Eigen::MatrixXd random_start(const Eigen::MatrixXd& like, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const double two_pi = 6.283185307179586, scale = 0x1.0p-64;
+  Eigen::MatrixXd out(like.rows(), like.cols());
+  for (Eigen::Index i = 0; i < out.size(); ++i) {
+    const double u = (static_cast<double>(rng()) + 0.5) * scale, v = static_cast<double>(rng()) * scale;
+    out.data()[i] = std::sqrt(-2.0 * std::log(u)) * std::cos(two_pi * v);  // Box-Muller
+  }
+  const double norm = out.norm();
+  return norm > 0.0 ? Eigen::MatrixXd(out * (like.norm() / norm)) : out;
+}
+
 Embedding embed_exact(const Aspects& aspects, const EmbeddingOptions& options) {
   const int n = aspects.frame_count();
   Embedding out;
@@ -152,6 +167,7 @@ Embedding embed_exact(const Aspects& aspects, const EmbeddingOptions& options) {
     out.stress.converged = true;
     return out;
   }
+  if (options.restart_seed != 0) start = random_start(start, options.restart_seed);
   const SmacofOptions smacof_options{.metric = options.method == EmbeddingMethod::kMds,
                                      .tolerance = options.tolerance,
                                      .max_iterations = options.max_iterations};

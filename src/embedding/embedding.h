@@ -57,6 +57,10 @@ struct EmbeddingOptions {
   AffinityOptions affinity{};   // e.g. the time window of Eq. 2 (not for pca and raw)
   ScalableOptions scalable{};   // the scalable scheme: pairs, landmarks, epochs
   std::uint64_t seed = 1;       // for the scalable scheme's sampling; results are deterministic
+  std::uint64_t restart_seed = 0;  // exact rmds/mds: 0 starts SMACOF from the classical solution;
+                                   // any other value from a random configuration drawn from it
+                                   // (the same size as the classical one), to check that the
+                                   // curve and its ranking do not hang on the start
 };
 
 // Stress: Kruskal stress-1 at the best fit the method allows (dimension.h; smacof.h reports the
