@@ -12,7 +12,8 @@
 
 namespace synopsis {
 
-void write_png(const std::filesystem::path& path, const PngImage& image, std::string_view description) {
+void write_png(const std::filesystem::path& path, const PngImage& image, std::string_view description,
+               const ImageMetadata& metadata) {
   SYNOPSIS_CHECK(image.width > 0 && image.height > 0);
   SYNOPSIS_CHECK(image.channels == 3 || image.channels == 4);
   SYNOPSIS_CHECK(image.pixels.size() == static_cast<size_t>(image.width) * image.height * image.channels);
@@ -29,6 +30,7 @@ void write_png(const std::filesystem::path& path, const PngImage& image, std::st
   // OpenImageIO takes alpha as premultiplied and would divide it out again; ours is straight.
   if (image.channels == 4) spec.attribute("oiio:UnassociatedAlpha", 1);
   if (!description.empty()) spec.attribute("ImageDescription", description);
+  for (const auto& [key, value] : metadata) spec.attribute(key, value);
   if (!out->open(name, spec) || !out->write_image(OIIO::TypeDesc::UINT8, image.pixels.data()) || !out->close())
     throw InternalError("PNG encoding of " + path.string() + " failed: " + out->geterror());
   write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));

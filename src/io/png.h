@@ -5,7 +5,7 @@
 //              alpha when the source has an alpha channel.
 //   metadata   Software = "synopsis <version>" always; Description (OpenImageIO's
 //              "ImageDescription") when one is given, e.g. the figure's title, so a file says what
-//              it shows without opening it.
+//              it shows without opening it; and any further string attributes (text chunks).
 //   writing    encoded in memory, then written through write_file_atomically (atomic_file.h):
 //              the file appears whole or not at all. The bytes depend only on the pixels and the
 //              metadata, so re-rendering a figure gives the same file.
@@ -24,6 +24,8 @@
 #include <span>
 #include <string_view>
 
+#include "io/image_metadata.h"
+
 // cairo's own declaration, repeated so that including png.h does not need cairo's headers.
 typedef struct _cairo_surface cairo_surface_t;
 
@@ -37,7 +39,8 @@ struct PngImage {
   std::span<const std::uint8_t> pixels;
 };
 
-void write_png(const std::filesystem::path& path, const PngImage& image, std::string_view description = {});
+void write_png(const std::filesystem::path& path, const PngImage& image, std::string_view description = {},
+               const ImageMetadata& metadata = {});
 
 // Flushes the surface and writes its pixels.
 void write_png(const std::filesystem::path& path, cairo_surface_t* surface, std::string_view description = {});

@@ -61,6 +61,16 @@ TEST(Png, RgbBufferRoundTripsWithSoftwareAndNoDescription) {
   EXPECT_EQ(r.description, "");
 }
 
+TEST(Png, MetadataBecomesTextChunks) {
+  const fs::path path = testing::scratch_dir("png_meta") / "meta.png";
+  const std::vector<uint8_t> pixels = gradient(3);
+  write_png(path, PngImage{3, 2, 3, pixels}, "", {{"synopsis:clip", "walk.bvh"}, {"synopsis:ranks", "[1, 2]"}});
+  auto in = OIIO::ImageInput::open(path.string());
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().get_string_attribute("synopsis:clip"), "walk.bvh");
+  EXPECT_EQ(in->spec().get_string_attribute("synopsis:ranks"), "[1, 2]");
+}
+
 TEST(Png, RgbaBufferKeepsAlphaAndDescription) {
   const fs::path path = testing::scratch_dir("png_rgba") / "rgba.png";
   const std::vector<uint8_t> pixels = gradient(4);
