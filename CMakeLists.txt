@@ -78,6 +78,11 @@ endif()
 synopsis_stage(selection PUBLIC synopsis_util Eigen3::Eigen)
 
 synopsis_stage(pipeline PUBLIC synopsis_embedding synopsis_selection PRIVATE nlohmann_json::nlohmann_json)
+synopsis_stage(scene PUBLIC synopsis_motion PRIVATE nlohmann_json::nlohmann_json)
+# The built-in materials are materials/default.txt itself, compiled in.
+file(READ ${CMAKE_SOURCE_DIR}/materials/default.txt SYNOPSIS_DEFAULT_MATERIALS)
+configure_file(${CMAKE_SOURCE_DIR}/src/scene/default_materials.inc.in ${CMAKE_BINARY_DIR}/generated/default_materials.inc @ONLY)
+target_include_directories(synopsis_scene PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
 # The thin front: argument parsing and printing only.
 file(GLOB SYNOPSIS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)

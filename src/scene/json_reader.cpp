@@ -1,0 +1,172 @@
+#include "scene/json_reader.h"
+
+#include <cmath>
+
+#include "motion/text_scanner.h"
+#include "util/error.h"
+
+namespace synopsis {
+
+namespace {
+
+std::string shown(double v) {
+  std::string s = std::to_string(v);
+  s.erase(s.find_last_not_of('0') + 1);
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s;
+}
+
+// Line and column (1-based) of a byte offset.
+std::pair<long, long> place(const std::string& text, size_t offset) {
+  long line = 1, column = 1;
+  for (size_t i = 0; i < offset && i < text.size(); ++i) {
+    if (text[i] == '\n') ++line, column = 1;
+    else ++column;
+  }
+  return {line, column};
+}
+
+}  // namespace
+
+JsonReader::JsonReader(const std::string& path) : JsonReader(path, read_text_file(path, 1 << 20)) {}
+
+JsonReader::JsonReader(const std::string& file, const std::string& text) : file_(file) {
+  try {
+    doc_ = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    const auto [line, column] = place(text, e.byte > 0 ? e.byte - 1 : 0);
+    std::string what = e.what();
+    const size_t colon = what.rfind(": ");
+    throw InputError(file, line, column, "not valid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
+  }
+  if (!doc_.is_object()) throw InputError(file, 0, 0, "expected a JSON object { ... } at the top");
+}
+
+JsonObject::JsonObject(const JsonReader* reader, const nlohmann::json* value, std::string pointer)
+    : reader_(reader), value_(value), pointer_(std::move(pointer)) {}
+
+void JsonObject::fail(const std::string& key, const std::string& expected) const {
+  throw InputError(reader_->file() + ": " + pointer_ + "/" + key + ": expected " + expected);
+}
+
+const nlohmann::json* JsonObject::get(const std::string& key) const {
+  seen_.insert(key);
+  if (value_ == nullptr) return nullptr;
+  const auto it = value_->find(key);
+  return it == value_->end() || it->is_null() ? nullptr : &*it;
+}
+
+bool JsonObject::has(const std::string& key) const { return get(key) != nullptr; }
+
+double JsonObject::number(const std::string& key, double fallback, double low, double high) const {
+  const nlohmann::json* v = get(key);
+  if (!v) return fallback;
+  const std::string range = "a number in [" + shown(low) + ", " + shown(high) + "]";
+  if (!v->is_number()) fail(key, range);
+  const double d = v->get<double>();
+  if (!std::isfinite(d) || d < low || d > high) fail(key, range);
+  return d;
+}
+
+int JsonObject::integer(const std::string& key, int fallback, int low, int high) const {
+  const nlohmann::json* v = get(key);
+  if (!v) return fallback;
+  const std::string range = "a whole number in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
+  if (!v->is_number_integer() || v->get<long long>() < low || v->get<long long>() > high) fail(key, range);
+  return v->get<int>();
+}
+
+bool JsonObject::boolean(const std::string& key, bool fallback) const {
+  const nlohmann::json* v = get(key);
+  if (!v) return fallback;
+  if (!v->is_boolean()) fail(key, "true or false");
+  return v->get<bool>();
+}
+
+std::string JsonObject::string(const std::string& key, const std::string& fallback) const {
+  const nlohmann::json* v = get(key);
+  if (!v) return fallback;
+  if (!v->is_string() || v->get<std::string>().empty()) fail(key, "a non-empty string");
+  return v->get<std::string>();
+}
+
+std::string JsonObject::choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices) const {
+  const std::string s = string(key, fallback);
+  for (const std::string& c : choices)
+    if (s == c) return s;
+  std::string list;
+  for (const std::string& c : choices) list += (list.empty() ? "" : "|") + c;
+  fail(key, "one of " + list + ", found \"" + s + "\"");
+}
+
+std::optional<Eigen::Vector3d> JsonObject::vector3(const std::string& key) const {
+  const nlohmann::json* v = get(key);
+  if (!v) return std::nullopt;
+  if (!v->is_array() || v->size() != 3) fail(key, "an array of 3 numbers");
+  Eigen::Vector3d out;
+  for (int i = 0; i < 3; ++i) {
+    if (!(*v)[static_cast<size_t>(i)].is_number()) fail(key, "an array of 3 numbers");
+    out[i] = (*v)[static_cast<size_t>(i)].get<double>();
+    if (!std::isfinite(out[i])) fail(key, "an array of 3 finite numbers");
+  }
+  return out;
+}
+
+std::vector<int> JsonObject::integers(const std::string& key, int low, int high) const {
+  const nlohmann::json* v = get(key);
+  if (!v) return {};
+  const std::string what = "an array of whole numbers in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
+  if (!v->is_array()) fail(key, what);
+  std::vector<int> out;
+  for (const nlohmann::json& e : *v) {
+    if (!e.is_number_integer() || e.get<long long>() < low || e.get<long long>() > high) fail(key, what);
+    out.push_back(e.get<int>());
+  }
+  return out;
+}
+
+std::optional<Eigen::Vector3f> JsonObject::colour(const std::string& key) const {
+  const nlohmann::json* v = get(key);
+  if (!v) return std::nullopt;
+  const char* what = "a colour \"#RRGGBB\" or [r, g, b] in [0, 1]";
+  Eigen::Vector3f out;
+  if (v->is_string()) {
+    const std::string s = v->get<std::string>();
+    if (s.size() != 7 || s[0] != '#' || s.find_first_not_of("0123456789abcdefABCDEF", 1) != std::string::npos) fail(key, what);
+    for (int c = 0; c < 3; ++c) out[c] = static_cast<float>(std::stoi(s.substr(1 + 2 * static_cast<size_t>(c), 2), nullptr, 16)) / 255.0f;
+    return out;
+  }
+  if (!v->is_array() || v->size() != 3) fail(key, what);
+  for (int c = 0; c < 3; ++c) {
+    const nlohmann::json& e = (*v)[static_cast<size_t>(c)];
+    if (!e.is_number() || !(e.get<double>() >= 0.0 && e.get<double>() <= 1.0)) fail(key, what);
+    out[c] = e.get<float>();
+  }
+  return out;
+}
+
+JsonObject JsonObject::object(const std::string& key) const {
+  const nlohmann::json* v = get(key);
+  if (v && !v->is_object()) fail(key, "an object { ... }");
+  return JsonObject(reader_, v, pointer_ + "/" + key);
+}
+
+std::vector<JsonObject> JsonObject::objects(const std::string& key) const {
+  const nlohmann::json* v = get(key);
+  if (!v) return {};
+  if (!v->is_array()) fail(key, "an array of objects");
+  std::vector<JsonObject> out;
+  for (size_t i = 0; i < v->size(); ++i) {
+    if (!(*v)[i].is_object()) fail(key + "/" + std::to_string(i), "an object { ... }");
+    out.emplace_back(reader_, &(*v)[i], pointer_ + "/" + key + "/" + std::to_string(i));
+  }
+  return out;
+}
+
+void JsonObject::reject_unknown_keys() const {
+  if (value_ == nullptr) return;
+  for (auto it = value_->begin(); it != value_->end(); ++it)
+    if (!seen_.count(it.key())) throw InputError(reader_->file() + ": " + pointer_ + "/" + it.key() + ": unknown key");
+}
+
+}  // namespace synopsis

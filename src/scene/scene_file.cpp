@@ -1,0 +1,122 @@
+#include "scene/scene_file.h"
+
+#include <filesystem>
+
+#include "motion/text_scanner.h"
+#include "scene/json_reader.h"
+#include "util/error.h"
+
+namespace synopsis {
+
+namespace {
+
+constexpr double kHuge = 1e9;
+
+std::string relative_to(const std::string& file, const std::string& path) {
+  if (path.empty()) return path;
+  const std::filesystem::path p(path);
+  return p.is_absolute() ? path : (std::filesystem::path(file).parent_path() / p).lexically_normal().string();
+}
+
+LightSpec light(const JsonObject& o, LightSpec d) {
+  d.azimuth = o.number("azimuth", d.azimuth, -180.0, 180.0);
+  d.elevation = o.number("elevation", d.elevation, -90.0, 90.0);
+  d.intensity = o.number("intensity", d.intensity, 0.0, 100.0);
+  d.size = o.number("size", d.size, 0.0, 90.0);
+  o.reject_unknown_keys();
+  return d;
+}
+
+}  // namespace
+
+SceneSpec parse_scene(const std::string& file, const std::string& text) {
+  const JsonReader reader(file, text);
+  const JsonObject root = reader.root();
+  SceneSpec s;
+  s.file = file;
+  if (!root.has("clip")) root.fail("clip", "the motion clip to render (a path)");
+  s.clip = relative_to(file, root.string("clip", ""));
+  s.asf = relative_to(file, root.string("asf", ""));
+  s.scale = root.number("scale", 1.0, 1e-6, 1e6);
+
+  const JsonObject sel = root.object("selection");
+  s.selection.poses = sel.integer("poses", s.selection.poses, 1, 64);
+  s.selection.method = sel.choice("method", s.selection.method, {"rmds", "mds", "classical", "pca", "raw", "uniform", "simplify", "kmedoids"});
+  s.selection.dims = sel.integer("dims", 0, 0, 50);
+  s.selection.priors = sel.integers("priors", 0, 1 << 30);
+  s.selection.delta = sel.number("delta", 0.0, 0.0, 60.0);
+  s.selection.gamma = sel.number("gamma", 0.0, 0.0, 60.0);
+  sel.reject_unknown_keys();
+
+  const JsonObject rig = root.object("rig");
+  const std::string kind = rig.choice("kind", "mannequin", {"mannequin", "obj"});
+  s.rig.kind = kind == "obj" ? RigSpec::Kind::kObj : RigSpec::Kind::kMannequin;
+  if (s.rig.kind == RigSpec::Kind::kObj) {
+    if (!rig.has("map")) rig.fail("map", "the rig map file (a path) for \"kind\": \"obj\"");
+    s.rig.map = relative_to(file, rig.string("map", ""));
+  }
+  rig.reject_unknown_keys();
+
+  const JsonObject cam = root.object("camera");
+  s.camera.orthographic = cam.choice("projection", "perspective", {"perspective", "orthographic"}) == "orthographic";
+  s.camera.fov = cam.number("fov", s.camera.fov, 1.0, 170.0);
+  s.camera.elevation = cam.number("elevation", s.camera.elevation, -89.0, 89.0);
+  s.camera.margin = cam.number("margin", s.camera.margin, 0.0, 0.45);
+  s.camera.eye = cam.vector3("eye");
+  s.camera.target = cam.vector3("target");
+  if (s.camera.eye.has_value() != s.camera.target.has_value())
+    cam.fail(s.camera.eye ? "target" : "eye", "both \"eye\" and \"target\" for a fixed camera, or neither");
+  if (s.camera.eye && (*s.camera.eye - *s.camera.target).norm() == 0.0) cam.fail("target", "a point other than \"eye\"");
+  if (auto up = cam.vector3("up")) {
+    if (up->norm() == 0.0) cam.fail("up", "a non-zero direction");
+    s.camera.up = up->normalized();
+  }
+  if (cam.has("view_height")) s.camera.view_height = cam.number("view_height", 1.0, 1e-6, kHuge);
+  cam.reject_unknown_keys();
+
+  const JsonObject lights = root.object("lights");
+  s.lights.key = light(lights.object("key"), s.lights.key);
+  s.lights.fill = light(lights.object("fill"), s.lights.fill);
+  s.lights.sky = lights.number("sky", s.lights.sky, 0.0, 100.0);
+  lights.reject_unknown_keys();
+
+  const JsonObject floor = root.object("floor");
+  s.floor.enabled = floor.boolean("enabled", true);
+  if (auto c = floor.colour("colour")) s.floor.colour = *c;
+  floor.reject_unknown_keys();
+  if (auto c = root.colour("background")) s.background = *c;
+
+  for (const JsonObject& p : root.objects("props")) {
+    PropSpec prop;
+    if (!p.has("obj")) p.fail("obj", "the prop's OBJ file (a path)");
+    prop.obj = relative_to(file, p.string("obj", ""));
+    if (auto t = p.vector3("translate")) prop.translate = *t;
+    prop.scale = p.number("scale", 1.0, 1e-6, 1e6);
+    prop.rotate = p.number("rotate", 0.0, -360.0, 360.0);
+    if (auto c = p.colour("colour")) prop.colour = *c;
+    p.reject_unknown_keys();
+    s.props.push_back(prop);
+  }
+
+  const JsonObject style = root.object("style");
+  s.materials = relative_to(file, style.string("materials", ""));
+  s.outline = style.boolean("outline", true);
+  style.reject_unknown_keys();
+
+  const JsonObject image = root.object("image");
+  s.image.width = image.integer("width", s.image.width, 8, 16384);
+  s.image.height = image.integer("height", s.image.height, 8, 16384);
+  s.image.spp = image.integer("spp", s.image.spp, 1, 4096);
+  s.image.seed = image.integer("seed", s.image.seed, 0, 1 << 30);
+  s.image.alpha = image.boolean("alpha", false);
+  image.reject_unknown_keys();
+
+  s.output = relative_to(file, root.string("output", ""));
+  s.report = relative_to(file, root.string("report", ""));
+  root.reject_unknown_keys();
+  return s;
+}
+
+SceneSpec read_scene_file(const std::string& path) { return parse_scene(path, read_text_file(path, 1 << 20)); }
+
+}  // namespace synopsis

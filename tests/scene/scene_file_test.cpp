@@ -1,0 +1,115 @@
+#include "scene/scene_file.h"
+
+#include <gtest/gtest.h>
+
+#include "test_paths.h"
+#include "util/error.h"
+
+namespace synopsis {
+namespace {
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_scene("scenes/s.json", text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "<no error>";
+}
+
+TEST(SceneFile, AClipAloneTakesEveryDefault) {
+  const SceneSpec s = parse_scene("scenes/s.json", R"({"clip": "clips/walk.bvh"})");
+  const SceneSpec d;
+  EXPECT_EQ(s.clip, "scenes/clips/walk.bvh");  // relative to the scene's folder
+  EXPECT_EQ(s.selection.poses, d.selection.poses);
+  EXPECT_EQ(s.selection.method, "rmds");
+  EXPECT_EQ(s.rig.kind, RigSpec::Kind::kMannequin);
+  EXPECT_FALSE(s.camera.orthographic);
+  EXPECT_EQ(s.camera.fov, d.camera.fov);
+  EXPECT_FALSE(s.camera.eye.has_value());
+  EXPECT_EQ(s.lights.key.intensity, d.lights.key.intensity);
+  EXPECT_TRUE(s.floor.enabled);
+  EXPECT_EQ(s.image.width, 1280);
+  EXPECT_EQ(s.image.spp, 16);
+  EXPECT_TRUE(s.materials.empty());
+  EXPECT_TRUE(s.output.empty());
+}
+
+TEST(SceneFile, EveryFieldIsRead) {
+  const SceneSpec s = parse_scene("/data/scenes/s.json", R"({
+    "clip": "/abs/jump.amc", "asf": "jump.asf", "scale": 0.05644,
+    "selection": {"poses": 5, "method": "uniform", "dims": 6, "priors": [10, 20], "delta": 0.2, "gamma": 0.3},
+    "rig": {"kind": "obj", "map": "../rigs/mh.json"},
+    "camera": {"projection": "orthographic", "fov": 40, "elevation": 5, "margin": 0.1,
+               "eye": [0, 10, 50], "target": [0, 10, 0], "up": [0, 2, 0], "view_height": 30},
+    "lights": {"key": {"azimuth": 10, "elevation": 60, "intensity": 3, "size": 4}, "sky": 0.5},
+    "floor": {"enabled": false, "colour": [0.5, 0.5, 0.5]},
+    "background": "#000080",
+    "props": [{"obj": "box.obj", "translate": [1, 2, 3], "scale": 2, "rotate": 90, "colour": "#ff0000"}],
+    "style": {"materials": "../materials/m.txt", "outline": false},
+    "image": {"width": 320, "height": 200, "spp": 4, "seed": 9, "alpha": true},
+    "output": "../out/x.png", "report": "../out/x.json"})");
+  EXPECT_EQ(s.clip, "/abs/jump.amc");
+  EXPECT_EQ(s.asf, "/data/scenes/jump.asf");
+  EXPECT_DOUBLE_EQ(s.scale, 0.05644);
+  EXPECT_EQ(s.selection.poses, 5);
+  EXPECT_EQ(s.selection.method, "uniform");
+  EXPECT_EQ(s.selection.priors, (std::vector<int>{10, 20}));
+  EXPECT_DOUBLE_EQ(s.selection.gamma, 0.3);
+  EXPECT_EQ(s.rig.kind, RigSpec::Kind::kObj);
+  EXPECT_EQ(s.rig.map, "/data/rigs/mh.json");
+  EXPECT_TRUE(s.camera.orthographic);
+  EXPECT_EQ(*s.camera.eye, Eigen::Vector3d(0, 10, 50));
+  EXPECT_EQ(s.camera.up, Eigen::Vector3d::UnitY());
+  EXPECT_DOUBLE_EQ(*s.camera.view_height, 30.0);
+  EXPECT_DOUBLE_EQ(s.lights.key.size, 4.0);
+  EXPECT_DOUBLE_EQ(s.lights.fill.intensity, LightsSpec{}.fill.intensity);  // left out: default
+  EXPECT_FALSE(s.floor.enabled);
+  EXPECT_FLOAT_EQ(s.background.z(), 128.0f / 255.0f);
+  ASSERT_EQ(s.props.size(), 1u);
+  EXPECT_EQ(s.props[0].obj, "/data/scenes/box.obj");
+  EXPECT_DOUBLE_EQ(s.props[0].rotate, 90.0);
+  EXPECT_EQ(s.materials, "/data/materials/m.txt");
+  EXPECT_FALSE(s.outline);
+  EXPECT_EQ(s.image.height, 200);
+  EXPECT_TRUE(s.image.alpha);
+  EXPECT_EQ(s.report, "/data/out/x.json");
+}
+
+TEST(SceneFile, BadScenesNameTheFieldAndWhatWasExpected) {
+  EXPECT_EQ(error_of("{\n  \"clip\": \"a.bvh\",\n  \"scale\": ,\n}"), "scenes/s.json:3:12: not valid JSON: syntax error while parsing value - unexpected ','; expected '[', '{', or a literal");
+  EXPECT_EQ(error_of("[1]"), "scenes/s.json: expected a JSON object { ... } at the top");
+  EXPECT_EQ(error_of("{}"), "scenes/s.json: /clip: expected the motion clip to render (a path)");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "camra": {}})"), "scenes/s.json: /camra: unknown key");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "camera": {"fov": 0}})"), "scenes/s.json: /camera/fov: expected a number in [1, 170]");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "camera": {"eye": [0, 1, 2]}})"),
+            "scenes/s.json: /camera/target: expected both \"eye\" and \"target\" for a fixed camera, or neither");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "camera": {"eye": [0, 1], "target": [0, 0, 0]}})"),
+            "scenes/s.json: /camera/eye: expected an array of 3 numbers");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "selection": {"poses": 0}})"),
+            "scenes/s.json: /selection/poses: expected a whole number in [1, 64]");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "selection": {"method": "best"}})"),
+            "scenes/s.json: /selection/method: expected one of rmds|mds|classical|pca|raw|uniform|simplify|kmedoids, found \"best\"");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "rig": {"kind": "obj"}})"),
+            "scenes/s.json: /rig/map: expected the rig map file (a path) for \"kind\": \"obj\"");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "floor": {"colour": "#12"}})"),
+            "scenes/s.json: /floor/colour: expected a colour \"#RRGGBB\" or [r, g, b] in [0, 1]");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "props": [{"scale": 2}]})"), "scenes/s.json: /props/0/obj: expected the prop's OBJ file (a path)");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "props": [3]})"), "scenes/s.json: /props/0: expected an object { ... }");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "image": {"spp": 2.5}})"), "scenes/s.json: /image/spp: expected a whole number in [1, 4096]");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"outline": "yes"}})"), "scenes/s.json: /style/outline: expected true or false");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "lights": {"key": {"colour": 1}}})"), "scenes/s.json: /lights/key/colour: unknown key");
+}
+
+TEST(SceneFile, TheBundledScenesParse) {
+  for (const auto& entry : std::filesystem::directory_iterator(testing::source_path("scenes"))) {
+    if (entry.path().extension() != ".json") continue;
+    const SceneSpec s = read_scene_file(entry.path().string());
+    EXPECT_TRUE(std::filesystem::exists(s.clip)) << entry.path() << ": " << s.clip;
+  }
+}
+
+TEST(SceneFile, AMissingFileIsAnInputError) { EXPECT_THROW(read_scene_file("/nonexistent/scene.json"), InputError); }
+
+}  // namespace
+}  // namespace synopsis
