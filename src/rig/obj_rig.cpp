@@ -1,0 +1,310 @@
+#include "rig/obj_rig.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "rig/bone_heat.h"
+#include "rig/bones.h"
+#include "rig/obj_mesh.h"
+#include "rig/pose_fit.h"
+#include "util/error.h"
+
+namespace synopsis {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Eigen::Vector3d;
+
+// Heat diffusion leaves every bone a trace everywhere; weights at or below this share of a
+// vertex are dropped (see the influences below), traces only add noise to the skinning.
+constexpr double kSmallestWeight = 0.01;
+
+struct JointMap {
+  fs::path file;
+  fs::path points;
+  std::map<std::string, std::string> joints, end_sites;
+  std::vector<std::string> keep_proportions;
+};
+
+[[noreturn]] void fail(const fs::path& file, const std::string& what) { throw InputError(file.string(), 0, 0, what); }
+
+std::map<std::string, std::string> string_map(const nlohmann::json& value, const fs::path& file,
+                                              const std::string& key) {
+  if (!value.is_object()) fail(file, "\"" + key + "\": expected an object of joint name -> reference point name");
+  std::map<std::string, std::string> out;
+  for (const auto& [name, point] : value.items()) {
+    if (!point.is_string()) fail(file, "\"" + key + "\": '" + name + "' should name a reference point (a string)");
+    out[name] = point.get<std::string>();
+  }
+  return out;
+}
+
+JointMap read_joint_map(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) fail(path, "cannot open the joint map");
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    fail(path, std::string("not valid JSON: ") + e.what());
+  }
+  if (!doc.is_object()) fail(path, "expected a JSON object with \"reference_points\" and \"joints\"");
+  JointMap map;
+  map.file = path;
+  for (const auto& [key, value] : doc.items()) {
+    if (key == "comment") continue;
+    if (key == "reference_points") {
+      if (!value.is_string()) fail(path, "\"reference_points\": expected a file name");
+      map.points = path.parent_path() / value.get<std::string>();
+    } else if (key == "joints") {
+      map.joints = string_map(value, path, key);
+    } else if (key == "end_sites") {
+      map.end_sites = string_map(value, path, key);
+    } else if (key == "keep_proportions") {
+      if (!value.is_array()) fail(path, "\"keep_proportions\": expected an array of joint names");
+      for (const auto& name : value) {
+        if (!name.is_string()) fail(path, "\"keep_proportions\": expected joint names (strings)");
+        map.keep_proportions.push_back(name.get<std::string>());
+      }
+    } else {
+      fail(path,
+           "unknown key \"" + key + "\"; expected comment, reference_points, joints, end_sites or keep_proportions");
+    }
+  }
+  if (map.points.empty()) fail(path, "missing \"reference_points\" (the file of the mesh's joint points)");
+  if (map.joints.empty()) fail(path, "missing \"joints\" (skeleton joint name -> reference point name)");
+  return map;
+}
+
+std::map<std::string, Vector3d> read_reference_points(const fs::path& path) {
+  std::ifstream in(path);
+  if (!in) fail(path, "cannot open the reference points file");
+  std::map<std::string, Vector3d> points;
+  std::string line;
+  for (long number = 1; std::getline(in, line); ++number) {
+    if (const size_t hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::istringstream fields(line);
+    std::string name, extra;
+    Vector3d p;
+    if (!(fields >> name)) continue;  // blank
+    if (!(fields >> p.x() >> p.y() >> p.z()) || (fields >> extra) || !p.allFinite())
+      throw InputError(path.string(), number, 0, "expected 'name x y z' (a name and three finite numbers)");
+    if (!points.emplace(name, p).second) throw InputError(path.string(), number, 0, "point '" + name + "' given twice");
+  }
+  return points;
+}
+
+// A rigid-or-stretching map that carries a mesh bone onto the skeleton's bone.
+struct BoneFit {
+  Vector3d mesh_start = Vector3d::Zero(), bind_start = Vector3d::Zero();
+  Eigen::Matrix3d linear = Eigen::Matrix3d::Identity();
+  Vector3d operator()(const Vector3d& x) const { return bind_start + linear * (x - mesh_start); }
+};
+
+// Turn d_mesh onto d_bind and scale along it by their length ratio (perpendicular sizes kept).
+BoneFit stretch(const Vector3d& mesh_start, const Vector3d& mesh_end, const Vector3d& bind_start,
+                const Vector3d& bind_end) {
+  const Vector3d dm = mesh_end - mesh_start, db = bind_end - bind_start;
+  const Vector3d u = dm.normalized();
+  const Eigen::Matrix3d along = Eigen::Matrix3d::Identity() + (db.norm() / dm.norm() - 1.0) * u * u.transpose();
+  BoneFit fit;
+  fit.mesh_start = mesh_start;
+  fit.bind_start = bind_start;
+  fit.linear = Eigen::Quaterniond::FromTwoVectors(dm, db).toRotationMatrix() * along;
+  return fit;
+}
+
+}  // namespace
+
+Rig bind_obj_mesh(const fs::path& obj, const Skeleton& skeleton, const ObjBindOptions& options, ObjBindReport* report) {
+  SYNOPSIS_CHECK(skeleton.valid());
+  const JointMap map = read_joint_map(options.joint_map);
+  const std::map<std::string, Vector3d> points = read_reference_points(map.points);
+  const int n = skeleton.joint_count();
+  const fs::path& mf = map.file;
+
+  // ---- The map, checked against the skeleton and the points.
+  for (const auto& [name, point] : map.joints)
+    if (skeleton.find(name) < 0) fail(mf, "\"joints\" names '" + name + "', which the skeleton has no joint of");
+  auto point_of = [&](const std::string& key, const std::string& name, const std::string& point) {
+    const auto it = points.find(point);
+    if (it == points.end())
+      fail(mf,
+           "\"" + key + "\": '" + name + "' maps to '" + point + "', which " + map.points.string() + " does not list");
+    return it->second;
+  };
+  PoseTargets targets;
+  targets.joints.resize(n);
+  targets.end_sites.resize(skeleton.end_sites.size());
+  std::vector<std::string> point_names(n);
+  for (int j = 0; j < n; ++j) {
+    const auto it = map.joints.find(skeleton.names[j]);
+    if (it == map.joints.end())
+      fail(mf, "joint '" + skeleton.names[j] + "' of the skeleton has no entry in \"joints\"");
+    point_names[j] = it->second;
+    targets.joints[j] = point_of("joints", it->first, it->second);
+  }
+  const double size = skeleton_size(skeleton);
+  for (int j = 1; j < n; ++j) {
+    const int p = skeleton.parents[j];
+    const bool same = point_names[j] == point_names[p];
+    if (sits_on_parent(skeleton, j, size) && !same)
+      fail(mf, "'" + skeleton.names[j] + "' sits on '" + skeleton.names[p] + "' in the skeleton, so it must map to '" +
+                   point_names[p] + "' too, not '" + point_names[j] + "'");
+    if (!sits_on_parent(skeleton, j, size) && same)
+      fail(mf, "'" + skeleton.names[j] + "' and its parent '" + skeleton.names[p] + "' both map to '" + point_names[j] +
+                   "', but the skeleton has a bone between them");
+  }
+  for (const auto& [name, point] : map.end_sites) {
+    const int j = skeleton.find(name);
+    if (j < 0) fail(mf, "\"end_sites\" names '" + name + "', which the skeleton has no joint of");
+    int site = -1, sites = 0;
+    for (size_t e = 0; e < skeleton.end_sites.size(); ++e)
+      if (skeleton.end_sites[e].joint == j) site = static_cast<int>(e), ++sites;
+    if (sites != 1)
+      fail(mf, "\"end_sites\": '" + name + "' has " + std::to_string(sites) +
+                   " end sites; expected a joint with exactly one");
+    targets.end_sites[site] = point_of("end_sites", name, point);
+  }
+  std::vector<bool> rigid(n, false);  // carried without stretching, and by which joint
+  std::vector<int> carrier(n, -1);
+  for (const std::string& name : map.keep_proportions) {
+    const int j = skeleton.find(name);
+    if (j < 0) fail(mf, "\"keep_proportions\" names '" + name + "', which the skeleton has no joint of");
+    rigid[j] = true;
+  }
+  for (int j = 0; j < n; ++j) {
+    const int p = skeleton.parents[j];
+    carrier[j] = p >= 0 && carrier[p] >= 0 ? carrier[p] : rigid[j] ? j : -1;
+  }
+
+  TriangleMesh mesh = read_obj_mesh(obj);
+
+  // ---- The bind pose: the skeleton turned to the mesh's bones.
+  const WorldPose bind = pose_with_rotations(skeleton, fit_rotations(skeleton, targets), skeleton.offsets[0]);
+  const std::vector<Bone> bones = skeleton_bones(skeleton, bind);
+  auto mesh_end = [&](const Bone& b) -> std::optional<Vector3d> {
+    return b.child >= 0 ? targets.joints[b.child] : targets.end_sites[b.end_site];
+  };
+  double bind_length = 0, mesh_length = 0;
+  for (const Bone& b : bones)
+    if (const std::optional<Vector3d> end = mesh_end(b)) {
+      bind_length += b.length();
+      mesh_length += (*end - *targets.joints[b.joint]).norm();
+    }
+  if (!(mesh_length > 0)) fail(mf, "no bone of the skeleton has reference points at both ends; cannot scale the mesh");
+  const double scale = bind_length / mesh_length;
+  Vector3d shift = Vector3d::Zero();
+  for (int j = 0; j < n; ++j) shift += bind.positions[j] - scale * *targets.joints[j];
+  shift /= n;
+  auto place = [&](const Vector3d& x) -> Vector3d { return scale * x + shift; };
+  for (Eigen::Vector3f& p : mesh.positions) p = place(p.cast<double>()).cast<float>();  // normals stay
+  if (report) {
+    report->scale = scale;
+    report->reference_points.clear();
+    for (int j = 0; j < n; ++j) report->reference_points.push_back(place(*targets.joints[j]));
+  }
+
+  // ---- Heat sources: the mesh's bones (an owned bone as two halves), and how each moves onto
+  // the skeleton's.
+  std::vector<HeatBone> sources;
+  std::vector<int> driver;
+  std::vector<BoneFit> fits;
+  for (const Bone& b : bones) {
+    const Vector3d start = place(*targets.joints[b.joint]);
+    const std::optional<Vector3d> end_target = mesh_end(b);
+    const Vector3d end = end_target ? place(*end_target) : Vector3d(start + (b.end - b.start));
+    BoneFit fit;
+    if (carrier[b.joint] >= 0) {
+      const int c = carrier[b.joint];
+      fit.mesh_start = place(*targets.joints[c]);
+      fit.bind_start = bind.positions[c];
+    } else {
+      fit = stretch(start, end, b.start, b.end);
+    }
+    if (b.owner >= 0) {
+      const Vector3d middle = 0.5 * (start + end);
+      sources.push_back({start, middle});
+      driver.push_back(b.owner);
+      fits.push_back(fit);
+      sources.push_back({middle, end});
+    } else {
+      sources.push_back({start, end});
+    }
+    driver.push_back(b.joint);
+    fits.push_back(fit);
+  }
+  // A joint with no bone of its own where a pair of limbs branches off (cgspeed's Hips, Spine1,
+  // LeftHand) also gets a bone from its point to the middle of that pair's ends: between the hip
+  // joints, the shoulders, the index finger and the thumb. The pair are the two branches most
+  // nearly mirror images (equal reach, farthest apart); without that bone the crotch lies nearer
+  // the thighs than any pelvis bone and moves with both, and the upper chest moves with the neck.
+  for (int j = 0; j < n; ++j) {
+    const Vector3d start = place(*targets.joints[j]);
+    std::vector<Vector3d> ends;
+    for (const Bone& b : bones)
+      if (b.owner == j)
+        ends.push_back(mesh_end(b) ? place(*mesh_end(b)) : place(*targets.joints[b.joint]) + (b.end - b.start));
+    double best = -1;
+    Vector3d middle = start;
+    for (size_t a = 0; a < ends.size(); ++a)
+      for (size_t b = a + 1; b < ends.size(); ++b) {
+        const double ra = (ends[a] - start).norm(), rb = (ends[b] - start).norm();
+        const double mirror = std::abs(ra - rb) <= 0.2 * std::max(ra, rb) ? 1.0 : 0.0;
+        const double score = mirror * 1e6 * size + (ends[a] - ends[b]).norm();
+        if (score > best) best = score, middle = 0.5 * (ends[a] + ends[b]);
+      }
+    if ((middle - start).norm() <= kColocated * size) continue;
+    const int c = carrier[j] >= 0 ? carrier[j] : j;
+    BoneFit fit;
+    fit.mesh_start = place(*targets.joints[c]);
+    fit.bind_start = bind.positions[c];
+    sources.push_back({start, middle});
+    driver.push_back(j);
+    fits.push_back(fit);
+  }
+  const Eigen::MatrixXd heat = bone_heat_weights(mesh, sources);
+
+  // ---- Fit the mesh to the skeleton's proportions, and keep the strongest joints.
+  std::vector<VertexInfluences> influences(mesh.positions.size());
+  std::vector<double> by_joint(n);
+  for (int v = 0; v < mesh.vertex_count(); ++v) {
+    const Vector3d x = mesh.positions[v].cast<double>();
+    Vector3d moved = Vector3d::Zero();
+    std::fill(by_joint.begin(), by_joint.end(), 0.0);
+    for (size_t s = 0; s < sources.size(); ++s) {
+      const double w = heat(v, static_cast<Eigen::Index>(s));
+      if (w == 0) continue;
+      moved += w * fits[s](x);
+      by_joint[driver[s]] += w;
+    }
+    mesh.positions[v] = moved.cast<float>();
+    // The four strongest, less the fifth's weight (and at least kSmallestWeight): a joint then
+    // enters or leaves a vertex's four at weight zero, so neighbouring vertices that keep
+    // different fours still move alike and no crease opens along the boundary.
+    std::vector<std::pair<int, double>> ranked;
+    for (int j = 0; j < n; ++j)
+      if (by_joint[j] > 0) ranked.emplace_back(j, by_joint[j]);
+    std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) {
+      return a.second != b.second ? a.second > b.second : a.first < b.first;
+    });
+    const double floor =
+        std::max(kSmallestWeight, ranked.size() > kMaxInfluences ? ranked[kMaxInfluences].second : 0.0);
+    std::vector<std::pair<int, double>> kept;
+    for (size_t k = 0; k < ranked.size() && k < kMaxInfluences; ++k)
+      if (ranked[k].second > floor) kept.emplace_back(ranked[k].first, ranked[k].second - floor);
+    if (kept.empty()) kept.emplace_back(ranked.front().first, 1.0);
+    influences[v] = strongest_influences(kept);
+  }
+  return make_rig(std::move(mesh), std::move(influences), bind);
+}
+
+}  // namespace synopsis
