@@ -20,6 +20,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(Threads REQUIRED)
+find_package(embree 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)  # no version: Debian's is "2rc10"
 
 # Debian's OpenImageIO target names /usr/include/opencv4 as an include dir even when
@@ -80,6 +81,7 @@ synopsis_stage(selection PUBLIC synopsis_util Eigen3::Eigen)
 
 synopsis_stage(pipeline PUBLIC synopsis_embedding synopsis_selection PRIVATE nlohmann_json::nlohmann_json)
 synopsis_stage(rig PUBLIC synopsis_motion PRIVATE tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
+synopsis_stage(render PUBLIC synopsis_rig PRIVATE embree)
 synopsis_stage(scene PUBLIC synopsis_motion PRIVATE nlohmann_json::nlohmann_json)
 # The built-in materials are materials/default.txt itself, compiled in.
 file(READ ${CMAKE_SOURCE_DIR}/materials/default.txt SYNOPSIS_DEFAULT_MATERIALS)
@@ -122,4 +124,7 @@ if(SYNOPSIS_BUILD_BENCHMARKS)
     target_link_libraries(${name} PRIVATE synopsis_embedding synopsis_io benchmark::benchmark)
     target_compile_definitions(${name} PRIVATE SYNOPSIS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   endforeach()
+  if(TARGET render_bench)
+    target_link_libraries(render_bench PRIVATE synopsis_render embree)  # also times raw Embree loops
+  endif()
 endif()
