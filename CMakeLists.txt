@@ -73,10 +73,6 @@ synopsis_stage(motion PUBLIC synopsis_util Eigen3::Eigen)
 synopsis_stage(aspects PUBLIC synopsis_motion PRIVATE nlohmann_json::nlohmann_json)
 synopsis_stage(affinity PUBLIC synopsis_aspects)
 synopsis_stage(embedding PUBLIC synopsis_affinity)
-synopsis_stage(io PUBLIC synopsis_util Eigen3::Eigen PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO)
-if(TARGET io_tests)
-  target_link_libraries(io_tests PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO)  # tests read PNGs back
-endif()
 synopsis_stage(selection PUBLIC synopsis_util Eigen3::Eigen)
 
 synopsis_stage(pipeline PUBLIC synopsis_embedding synopsis_selection PRIVATE nlohmann_json::nlohmann_json)
@@ -87,6 +83,11 @@ synopsis_stage(scene PUBLIC synopsis_motion PRIVATE nlohmann_json::nlohmann_json
 file(READ ${CMAKE_SOURCE_DIR}/materials/default.txt SYNOPSIS_DEFAULT_MATERIALS)
 configure_file(${CMAKE_SOURCE_DIR}/src/scene/default_materials.inc.in ${CMAKE_BINARY_DIR}/generated/default_materials.inc @ONLY)
 target_include_directories(synopsis_scene PRIVATE ${CMAKE_BINARY_DIR}/generated)
+synopsis_stage(io PUBLIC synopsis_render PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO)
+if(TARGET io_tests)
+  # The tests read what they wrote back: PNG and EXR through OpenImageIO, OBJ through tinyobjloader.
+  target_link_libraries(io_tests PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO tinyobjloader::tinyobjloader)
+endif()
 
 # The thin front: argument parsing and printing only.
 file(GLOB SYNOPSIS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
