@@ -83,17 +83,21 @@ synopsis_stage(scene PUBLIC synopsis_motion PRIVATE nlohmann_json::nlohmann_json
 file(READ ${CMAKE_SOURCE_DIR}/materials/default.txt SYNOPSIS_DEFAULT_MATERIALS)
 configure_file(${CMAKE_SOURCE_DIR}/src/scene/default_materials.inc.in ${CMAKE_BINARY_DIR}/generated/default_materials.inc @ONLY)
 target_include_directories(synopsis_scene PRIVATE ${CMAKE_BINARY_DIR}/generated)
+synopsis_stage(illustrate PUBLIC synopsis_pipeline synopsis_render synopsis_scene)
 synopsis_stage(io PUBLIC synopsis_render PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO)
 if(TARGET io_tests)
   # The tests read what they wrote back: PNG and EXR through OpenImageIO, OBJ through tinyobjloader.
   target_link_libraries(io_tests PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO tinyobjloader::tinyobjloader)
+endif()
+if(TARGET illustrate_tests)
+  target_link_libraries(illustrate_tests PRIVATE synopsis_io OpenImageIO::OpenImageIO)  # golden images
 endif()
 
 # The thin front: argument parsing and printing only.
 file(GLOB SYNOPSIS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(synopsis ${SYNOPSIS_CLI_SOURCES})
 target_compile_options(synopsis PRIVATE ${SYNOPSIS_WARNINGS})
-target_link_libraries(synopsis PRIVATE synopsis_pipeline synopsis_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(synopsis PRIVATE synopsis_pipeline synopsis_illustrate synopsis_io CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(SYNOPSIS_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/tests/cli)
   file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cli/*_test.cpp)
   if(cli_tests)

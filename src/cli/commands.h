@@ -12,5 +12,6 @@ void add_info_command(CLI::App& app);
 void add_aspects_command(CLI::App& app);
 void add_select_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
+void add_render_command(CLI::App& app);
 
 }  // namespace synopsis::cli

@@ -52,7 +52,9 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   const std::string kind = rig.choice("kind", "mannequin", {"mannequin", "obj"});
   s.rig.kind = kind == "obj" ? RigSpec::Kind::kObj : RigSpec::Kind::kMannequin;
   if (s.rig.kind == RigSpec::Kind::kObj) {
-    if (!rig.has("map")) rig.fail("map", "the rig map file (a path) for \"kind\": \"obj\"");
+    if (!rig.has("mesh")) rig.fail("mesh", "the character's OBJ file (a path) for \"kind\": \"obj\"");
+    if (!rig.has("map")) rig.fail("map", "the joint map file (a path) for \"kind\": \"obj\"");
+    s.rig.mesh = relative_to(file, rig.string("mesh", ""));
     s.rig.map = relative_to(file, rig.string("map", ""));
   }
   rig.reject_unknown_keys();

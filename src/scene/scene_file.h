@@ -9,17 +9,20 @@
 //     "asf": null, "scale": 1,
 //     "selection": {"poses": 7, "method": "rmds", "dims": 0, "priors": [],   file frames
 //                   "delta": 0, "gamma": 0},                                 seconds, 0 = automatic
-//     "rig": {"kind": "mannequin"}           or {"kind": "obj", "map": "rigs/makehuman_cmu.json"}
+//     "rig": {"kind": "mannequin"}           or {"kind": "obj", "mesh": "meshes/body.obj",
+//                                                "map": "rigs/makehuman_cmu.json"}  (rig/obj_rig.h)
 //     "camera": {"projection": "perspective", "fov": 28,    degrees (perspective)
 //                "elevation": 12,                          degrees above the horizon (automatic)
 //                "margin": 0.06,                           fraction of the image on every side
 //                "eye": null, "target": null, "up": [0, 1, 0],   eye and target: a fixed camera
 //                "view_height": null},                     world units (orthographic, fixed camera)
-//     "lights": {"key": {"azimuth": -35, "elevation": 50, "intensity": 2.6, "size": 8},
-//                "fill": {"azimuth": 50, "elevation": 20, "intensity": 0.5, "size": 20},
-//                "sky": 0.85},            azimuth/elevation in degrees from the camera's view:
+//     "lights": {"key": {"azimuth": -37, "elevation": 52, "intensity": 1, "size": 8},
+//                "fill": {"azimuth": 42, "elevation": 15, "intensity": 0.25, "size": 20},
+//                "sky": 1},               azimuth/elevation in degrees from the camera's view:
 //                                         azimuth 0 = light from behind the camera, < 0 from its
-//                                         left; size = the light's angular diameter (soft shadows)
+//                                         left; size = the light's angular diameter (soft
+//                                         shadows); the key casts shadows, the fill does not;
+//                                         sky scales the sky and ground ambient light
 //     "floor": {"enabled": true, "colour": "#eeeae4"},
 //     "background": "#ffffff",
 //     "props": [{"obj": "props/box.obj", "translate": [0, 0, 0], "scale": 1, "rotate": 0,
@@ -52,7 +55,8 @@ struct SelectionSpec {
 struct RigSpec {
   enum class Kind { kMannequin, kObj };
   Kind kind = Kind::kMannequin;
-  std::string map;  // kObj: the rig map file
+  std::string mesh;  // kObj: the OBJ file
+  std::string map;   // kObj: the joint map file
 };
 
 struct CameraSpec {
@@ -72,9 +76,9 @@ struct LightSpec {
 };
 
 struct LightsSpec {
-  LightSpec key{-35.0, 50.0, 2.6, 8.0};
-  LightSpec fill{50.0, 20.0, 0.5, 20.0};
-  double sky = 0.85;
+  LightSpec key{-37.0, 52.0, 1.0, 8.0};
+  LightSpec fill{42.0, 15.0, 0.25, 20.0};
+  double sky = 1.0;
 };
 
 struct FloorSpec {

@@ -44,7 +44,7 @@ const std::string kWalk = testing::shared_mocap("cmu_02_01_walk.bvh");
 const std::string kAmc = testing::shared_mocap("cmu_131_04_start_hop_stop.amc");
 
 TEST(Cli, HelpAndVersionOnEveryCommand) {
-  for (const std::string sub : {"", "info ", "aspects ", "select ", "eval "}) {
+  for (const std::string sub : {"", "info ", "aspects ", "select ", "eval ", "render "}) {
     const Result help = run(sub + "--help");
     EXPECT_EQ(help.exit_code, 0) << sub;
     EXPECT_NE(help.out.find("Usage"), std::string::npos) << sub;
@@ -216,6 +216,81 @@ TEST(Cli, EvalScoresAnnotatedMoments) {
     EXPECT_LE(hits, 2);
   }
   EXPECT_EQ(run("eval " + (dir / "missing.json").string()).exit_code, 2);
+}
+
+const std::string kSmall = " --width 96 --height 48 --spp 2 --poses 3";
+
+TEST(Cli, RenderWritesThePictureAndTheReportShape) {
+  const fs::path dir = testing::scratch_dir("cli_render");
+  const Result r = run("render " + kWalk + kSmall + " -o " + (dir / "walk.png").string() + " --report " +
+                       (dir / "walk.json").string() + " --obj " + (dir / "walk.obj").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(lines(r.out), 1);
+  auto in = OIIO::ImageInput::open((dir / "walk.png").string());
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().width, 96);
+  EXPECT_EQ(in->spec().nchannels, 3);
+  EXPECT_EQ(in->spec().get_string_attribute("synopsis:clip"), kWalk);
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "walk.json"));
+  EXPECT_EQ(j["width"], 96);
+  EXPECT_EQ(j["height"], 48);
+  ASSERT_EQ(j["poses"].size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    const nlohmann::json& p = j["poses"][static_cast<size_t>(i)];
+    EXPECT_EQ(p["rank"], i + 1);
+    EXPECT_TRUE(p["frame"].is_number_integer());
+    EXPECT_TRUE(p["opacity"].is_number());
+    EXPECT_TRUE(p["coverage"].is_number());
+    ASSERT_TRUE(p["bbox"].is_array());
+    EXPECT_EQ(p["bbox"].size(), 4u);
+  }
+  EXPECT_TRUE(j["overlap"]["total"].is_number());
+  ASSERT_EQ(j["overlap"]["pairs"].size(), 3u);
+  EXPECT_EQ(j["overlap"]["pairs"][0].size(), 3u);
+  const std::string obj = slurp(dir / "walk.obj"), mtl = slurp(dir / "walk.mtl");
+  EXPECT_NE(obj.find("usemtl"), std::string::npos);
+  EXPECT_NE(mtl.find("newmtl"), std::string::npos);
+}
+
+TEST(Cli, RenderWritesExrWithItsAovs) {
+  const fs::path dir = testing::scratch_dir("cli_render_exr");
+  const Result r = run("render " + kWalk + kSmall + " -o " + (dir / "walk.exr").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto in = OIIO::ImageInput::open((dir / "walk.exr").string());
+  ASSERT_TRUE(in);
+  const std::vector<std::string>& names = in->spec().channelnames;
+  for (const char* c : {"R", "G", "B", "A", "Z", "id", "rank", "normal.X"})
+    EXPECT_NE(std::find(names.begin(), names.end(), c), names.end()) << c;
+  EXPECT_FALSE(in->spec().get_string_attribute("synopsis:frames").empty());
+}
+
+TEST(Cli, RenderRefusesBadRequestsAndWritesNothing) {
+  const fs::path dir = testing::scratch_dir("cli_render_bad");
+  fs::create_directories(dir / "scenes");
+  std::ofstream(dir / "scenes" / "bad.json") << "{\"clip\": \"" << kWalk << "\", \"camera\": {\"fov\": 500}}";
+  std::ofstream(dir / "scenes" / "typo.json") << "{\"clip\": \"" << kWalk << "\", \"imgae\": {}}";
+  for (const std::string args : {"render " + kWalk + " -o " + (dir / "x.jpg").string(),
+                                 "render " + kWalk + kSmall,
+                                 "render /nonexistent.bvh -o " + (dir / "x.png").string(),
+                                 "render " + kWalk + " --poses 0 -o " + (dir / "x.png").string(),
+                                 "render " + (dir / "scenes" / "bad.json").string() + " -o " + (dir / "x.png").string(),
+                                 "render " + (dir / "scenes" / "typo.json").string() + " -o " + (dir / "x.png").string(),
+                                 "render " + kWalk + " --mesh a.obj -o " + (dir / "x.png").string()}) {
+    const Result r = run(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+  }
+  EXPECT_NE(run("render " + (dir / "scenes" / "bad.json").string() + " -o " + (dir / "x.png").string()).err.find("/camera/fov"),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+  EXPECT_FALSE(fs::exists(dir / "x.jpg"));
+}
+
+TEST(Cli, RenderIsTheSameWithOneThreadOrTwo) {
+  const fs::path dir = testing::scratch_dir("cli_render_threads");
+  ASSERT_EQ(run("render " + kWalk + kSmall + " --threads 1 -o " + (dir / "one.png").string()).exit_code, 0);
+  ASSERT_EQ(run("render " + kWalk + kSmall + " --threads 2 -o " + (dir / "two.png").string()).exit_code, 0);
+  EXPECT_EQ(slurp(dir / "one.png"), slurp(dir / "two.png"));
 }
 
 }  // namespace

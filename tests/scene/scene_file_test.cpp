@@ -39,7 +39,7 @@ TEST(SceneFile, EveryFieldIsRead) {
   const SceneSpec s = parse_scene("/data/scenes/s.json", R"({
     "clip": "/abs/jump.amc", "asf": "jump.asf", "scale": 0.05644,
     "selection": {"poses": 5, "method": "uniform", "dims": 6, "priors": [10, 20], "delta": 0.2, "gamma": 0.3},
-    "rig": {"kind": "obj", "map": "../rigs/mh.json"},
+    "rig": {"kind": "obj", "mesh": "../meshes/body.obj", "map": "../rigs/mh.json"},
     "camera": {"projection": "orthographic", "fov": 40, "elevation": 5, "margin": 0.1,
                "eye": [0, 10, 50], "target": [0, 10, 0], "up": [0, 2, 0], "view_height": 30},
     "lights": {"key": {"azimuth": 10, "elevation": 60, "intensity": 3, "size": 4}, "sky": 0.5},
@@ -57,6 +57,7 @@ TEST(SceneFile, EveryFieldIsRead) {
   EXPECT_EQ(s.selection.priors, (std::vector<int>{10, 20}));
   EXPECT_DOUBLE_EQ(s.selection.gamma, 0.3);
   EXPECT_EQ(s.rig.kind, RigSpec::Kind::kObj);
+  EXPECT_EQ(s.rig.mesh, "/data/meshes/body.obj");
   EXPECT_EQ(s.rig.map, "/data/rigs/mh.json");
   EXPECT_TRUE(s.camera.orthographic);
   EXPECT_EQ(*s.camera.eye, Eigen::Vector3d(0, 10, 50));
@@ -91,7 +92,9 @@ TEST(SceneFile, BadScenesNameTheFieldAndWhatWasExpected) {
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "selection": {"method": "best"}})"),
             "scenes/s.json: /selection/method: expected one of rmds|mds|classical|pca|raw|uniform|simplify|kmedoids, found \"best\"");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "rig": {"kind": "obj"}})"),
-            "scenes/s.json: /rig/map: expected the rig map file (a path) for \"kind\": \"obj\"");
+            "scenes/s.json: /rig/mesh: expected the character's OBJ file (a path) for \"kind\": \"obj\"");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "rig": {"kind": "obj", "mesh": "b.obj"}})"),
+            "scenes/s.json: /rig/map: expected the joint map file (a path) for \"kind\": \"obj\"");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "floor": {"colour": "#12"}})"),
             "scenes/s.json: /floor/colour: expected a colour \"#RRGGBB\" or [r, g, b] in [0, 1]");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "props": [{"scale": 2}]})"), "scenes/s.json: /props/0/obj: expected the prop's OBJ file (a path)");

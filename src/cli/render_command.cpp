@@ -1,0 +1,159 @@
+// synopsis render CLIP|SCENE [--poses K] [--width W --height H --spp S] [--threads N]
+// -o out/NAME.png|.exr [--report FILE.json] [--obj FILE.obj]: the ranked key poses superimposed
+// in one ray-traced picture (the plain strobe).
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "cli/clip_options.h"
+#include "cli/commands.h"
+#include "illustrate/render_job.h"
+#include "io/atomic_file.h"
+#include "io/frame_file.h"
+#include "io/obj_export.h"
+#include "scene/material_file.h"
+#include "util/error.h"
+#include "util/parallel.h"
+
+namespace synopsis::cli {
+
+namespace {
+
+struct RenderCommand {
+  std::string input;
+  AnalysisOptions analysis;
+  std::string asf, method, rig_mesh, rig_map, output, report, obj;
+  std::optional<double> scale;
+  std::optional<int> poses, width, height, spp, seed;
+  int threads = 0;
+  bool no_outline = false, alpha = false;
+};
+
+bool is_scene(const std::string& path) { return std::filesystem::path(path).extension() == ".json"; }
+
+SceneSpec scene_of(const RenderCommand& cmd) {
+  SceneSpec s;
+  if (is_scene(cmd.input)) s = read_scene_file(cmd.input);
+  else s.clip = cmd.input;
+  if (!cmd.asf.empty()) s.asf = cmd.asf;
+  if (cmd.scale) s.scale = *cmd.scale;
+  if (!cmd.method.empty()) s.selection.method = cmd.method;
+  if (cmd.poses) s.selection.poses = *cmd.poses;
+  if (cmd.width) s.image.width = *cmd.width;
+  if (cmd.height) s.image.height = *cmd.height;
+  if (cmd.spp) s.image.spp = *cmd.spp;
+  if (cmd.seed) s.image.seed = *cmd.seed;
+  if (cmd.no_outline) s.outline = false;
+  if (cmd.alpha) s.image.alpha = true;
+  if (!cmd.rig_mesh.empty() || !cmd.rig_map.empty()) {
+    if (cmd.rig_mesh.empty() || cmd.rig_map.empty()) throw InputError("render: --mesh and --rig-map go together");
+    s.rig = {RigSpec::Kind::kObj, cmd.rig_mesh, cmd.rig_map};
+  }
+  if (!cmd.output.empty()) s.output = cmd.output;
+  if (!cmd.report.empty()) s.report = cmd.report;
+  return s;
+}
+
+std::string frames_text(const StrobeReport& r) {
+  std::string s = "[";
+  for (const PoseReport& p : r.poses) s.append(s.size() > 1 ? ", " : "").append(std::to_string(p.frame));
+  return s + "]";
+}
+
+std::string ranks_text(const StrobeReport& r) {
+  std::string s = "[";
+  for (const PoseReport& p : r.poses) s.append(s.size() > 1 ? ", " : "").append(std::to_string(p.rank));
+  return s + "]";
+}
+
+nlohmann::json report_json(const RenderJobResult& r, const SceneSpec& scene, double seconds) {
+  const StrobeReport& rep = r.report;
+  nlohmann::json j;
+  j["width"] = rep.width;
+  j["height"] = rep.height;
+  j["poses"] = nlohmann::json::array();
+  for (const PoseReport& p : rep.poses) {
+    nlohmann::json pose = {{"rank", p.rank}, {"frame", p.frame}, {"time", p.time}, {"opacity", p.opacity}, {"coverage", p.coverage}};
+    pose["bbox"] = p.bbox ? nlohmann::json(*p.bbox) : nlohmann::json(nullptr);
+    j["poses"].push_back(pose);
+  }
+  j["overlap"]["total"] = rep.total_overlap;
+  j["overlap"]["pairs"] = nlohmann::json::array();
+  for (const RankOverlap& o : rep.pairs) j["overlap"]["pairs"].push_back({o.rank_a, o.rank_b, o.fraction});
+  // Beyond the contract: what was rendered and what it cost.
+  j["clip"] = r.clip.path;
+  j["style"] = "strobe";
+  j["method"] = scene.selection.method;
+  j["spp"] = scene.image.spp;
+  const RenderStats& st = r.frame.stats;
+  j["render"] = {{"rays", st.rays()}, {"seconds", st.total_seconds},
+                 {"rays_per_second", st.total_seconds > 0 ? static_cast<double>(st.rays()) / st.total_seconds : 0.0}};
+  j["seconds"] = seconds;
+  return j;
+}
+
+void run_render(RenderCommand& cmd) {
+  const auto start = std::chrono::steady_clock::now();
+  const SceneSpec scene = scene_of(cmd);
+  if (scene.output.empty()) throw InputError("render: give an output file with -o FILE.png|FILE.exr (or \"output\" in the scene)");
+  if (!is_frame_file(scene.output)) throw InputError(scene.output + ": expected an output file ending in .png or .exr");
+  if (!cmd.obj.empty() && std::filesystem::path(cmd.obj).extension() != ".obj")
+    throw InputError(cmd.obj + ": expected a mesh file ending in .obj");
+  set_thread_count(cmd.threads);
+  const RenderJobResult r = run_render_job(scene, cmd.analysis.resolve());
+
+  FrameFileOptions files;
+  files.alpha = scene.image.alpha;
+  files.background = r.strobe.world.background;
+  files.metadata = {{"synopsis:clip", r.clip.path}, {"synopsis:style", "strobe"},
+                    {"synopsis:frames", frames_text(r.report)}, {"synopsis:ranks", ranks_text(r.report)},
+                    {"ImageDescription", std::filesystem::path(r.clip.path).filename().string() + ": " +
+                                             std::to_string(r.report.poses.size()) + " key poses, frames " + frames_text(r.report)}};
+  write_frame(scene.output, r.frame, files);
+  if (!cmd.obj.empty()) {
+    std::vector<ObjGroup> groups;
+    for (size_t i = 0; i < r.strobe.poses.size(); ++i) {
+      const Instance& inst = r.strobe.world.instances[i];
+      groups.push_back({"rank" + std::to_string(inst.rank) + "_frame" + std::to_string(inst.id), inst.mesh,
+                        inst.material.base_colour, inst.opacity});
+    }
+    write_obj(cmd.obj, groups);
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!scene.report.empty()) write_file_atomically(scene.report, report_json(r, scene, seconds).dump(2) + "\n");
+  std::printf("%s: %zu key poses (frames %s), %dx%d, %d spp, overlap %.3f, %.2f s\n", scene.output.c_str(), r.report.poses.size(),
+              frames_text(r.report).c_str(), r.frame.width, r.frame.height, scene.image.spp, r.report.total_overlap, seconds);
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app) {
+  CLI::App* cmd = app.add_subcommand("render", "Ray-trace the ranked key poses of a clip into one picture (a strobe)");
+  auto state = std::make_shared<RenderCommand>();
+  cmd->add_option("INPUT", state->input, "A clip (.bvh, .amc) or a scene file (.json, see scenes/)")->required();
+  cmd->add_option("-o,--output", state->output, "Picture to write: .png (8-bit sRGB) or .exr (linear, with depth, ids, normals)");
+  cmd->add_option("--report", state->report, "Write a JSON report: pose boxes, coverage and overlaps");
+  cmd->add_option("--obj", state->obj, "Also write the posed meshes as OBJ (+ MTL with per-rank materials)");
+  cmd->add_option("--poses", state->poses, "Number of key poses (default 7, or the scene's)")->check(CLI::Range(1, 64));
+  cmd->add_option("--method", state->method, "rmds|mds|classical|pca|raw|uniform|simplify|kmedoids");
+  cmd->add_option("--width", state->width, "Image width in pixels")->check(CLI::Range(8, 16384));
+  cmd->add_option("--height", state->height, "Image height in pixels")->check(CLI::Range(8, 16384));
+  cmd->add_option("--spp", state->spp, "Samples per pixel")->check(CLI::Range(1, 4096));
+  cmd->add_option("--seed", state->seed, "Sampling seed")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--mesh", state->rig_mesh, "A character mesh (.obj) to bind instead of the mannequin; needs --rig-map");
+  cmd->add_option("--rig-map", state->rig_map, "The joint map binding --mesh (e.g. scenes/rigs/makehuman_cmu.json)");
+  cmd->add_flag("--no-outline", state->no_outline, "No ink lines");
+  cmd->add_flag("--alpha", state->alpha, "PNG with a transparent background");
+  cmd->add_option("--asf", state->asf, "Skeleton (.asf) for an .amc clip, if not found beside it");
+  cmd->add_option("--scale", state->scale, "Multiply every length of the clip by this factor")->check(CLI::PositiveNumber);
+  cmd->add_option("--threads", state->threads, "Worker threads (0 = all cores); the output does not depend on it")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  state->analysis.add_to(cmd);
+  cmd->callback([state] { run_render(*state); });
+}
+
+}  // namespace synopsis::cli

@@ -1,0 +1,168 @@
+#include "illustrate/strobe.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "motion/kinematics.h"
+#include "render/framing.h"
+#include "util/error.h"
+
+namespace synopsis {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+float lowest(const TriangleMesh& mesh) {
+  float y = std::numeric_limits<float>::infinity();
+  for (const Eigen::Vector3f& p : mesh.positions) y = std::min(y, p.y());
+  return y;
+}
+
+float floor_height(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes) {
+  const std::vector<Eigen::Vector3d> joints = joint_positions(clip.skeleton, clip.motion);
+  const int j = clip.skeleton.joint_count();
+  double clip_low = std::numeric_limits<double>::infinity(), key_low = clip_low;
+  float mesh_low = std::numeric_limits<float>::infinity();
+  for (size_t i = 0; i < joints.size(); ++i) clip_low = std::min(clip_low, joints[i].y());
+  for (size_t k = 0; k < poses.size(); ++k) {
+    for (int b = 0; b < j; ++b) key_low = std::min(key_low, joints[static_cast<size_t>(poses[k].frame * j + b)].y());
+    mesh_low = std::min(mesh_low, lowest(meshes[k]));
+  }
+  return static_cast<float>(clip_low - (key_low - static_cast<double>(mesh_low)));
+}
+
+// From the camera: azimuth 0 = from behind the camera, negative = from its left; elevation up.
+Eigen::Vector3f light_direction(const Camera& camera, const LightSpec& light) {
+  Eigen::Vector3f towards = -camera.forward;
+  towards.y() = 0.0f;
+  if (towards.norm() < 1e-3f) towards = Eigen::Vector3f(-camera.up.x(), 0.0f, -camera.up.z());
+  towards.normalize();
+  const Eigen::Vector3f right = camera.right().normalized();
+  const double a = light.azimuth * kPi / 180.0, e = light.elevation * kPi / 180.0;
+  const Eigen::Vector3f level = static_cast<float>(std::cos(a)) * towards + static_cast<float>(std::sin(a)) * right;
+  return (static_cast<float>(std::cos(e)) * level + static_cast<float>(std::sin(e)) * Eigen::Vector3f::UnitY()).normalized();
+}
+
+Eigen::Vector3f linear(const Eigen::Vector3f& srgb) {
+  return {srgb_to_linear(srgb.x()), srgb_to_linear(srgb.y()), srgb_to_linear(srgb.z())};
+}
+
+Camera place_camera(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes,
+                    const SceneSpec& scene) {
+  const CameraSpec& c = scene.camera;
+  const Eigen::Vector3f up = c.up.cast<float>();
+  if (c.eye) {
+    const Eigen::Vector3f eye = c.eye->cast<float>(), target = c.target->cast<float>();
+    if (c.orthographic) return orthographic_camera(eye, target, up, static_cast<float>(c.view_height.value_or(1.0)));
+    return perspective_camera(eye, target, up, static_cast<float>(c.fov));
+  }
+  FramingRequest request;
+  for (const TriangleMesh& m : meshes) request.points.insert(request.points.end(), m.positions.begin(), m.positions.end());
+  int first = poses.front().frame, last = first;
+  for (const KeyPose& p : poses) first = std::min(first, p.frame), last = std::max(last, p.frame);
+  Eigen::Vector3d facing = Eigen::Vector3d::Zero();
+  for (int f = first; f <= last; ++f) {
+    request.trajectory.push_back(clip.motion.translation(f, 0).cast<float>());
+    facing += clip.motion.rotation(f, 0) * Eigen::Vector3d::UnitZ();
+  }
+  facing.y() = 0.0;
+  if (facing.norm() > 1e-9) request.facing = facing.normalized().cast<float>();
+  request.up = up;
+  request.elevation = static_cast<float>(c.elevation);
+  request.margin = static_cast<float>(c.margin);
+  request.aspect = static_cast<float>(scene.image.width) / static_cast<float>(scene.image.height);
+  request.projection = c.orthographic ? Camera::Projection::kOrthographic : Camera::Projection::kPerspective;
+  request.vertical_fov = static_cast<float>(c.fov);
+  return frame_motion(request).camera;
+}
+
+}  // namespace
+
+StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
+                         const MaterialLibrary& materials, std::vector<TriangleMesh> props) {
+  if (poses.empty()) throw InputError("strobe: no key poses to draw");
+  if (poses.size() + props.size() > static_cast<size_t>(kMaxInstances))
+    throw InputError("strobe: " + std::to_string(poses.size()) + " poses and " + std::to_string(props.size()) +
+                     " props, but a picture holds at most " + std::to_string(kMaxInstances) + " instances");
+  std::vector<int> frames;
+  for (const KeyPose& p : poses) {
+    if (p.frame < 0 || p.frame >= clip.motion.frame_count)
+      throw InputError("strobe: key frame " + std::to_string(p.frame) + " is outside the clip's frames 0.." +
+                       std::to_string(clip.motion.frame_count - 1));
+    frames.push_back(p.frame);
+  }
+  StrobeScene s;
+  s.poses = poses;
+  s.meshes = pose_frames(rig, clip.skeleton, clip.motion, frames);
+  const float floor_y = floor_height(clip, poses, s.meshes);
+  for (TriangleMesh& prop : props) s.meshes.push_back(std::move(prop));
+  s.camera = place_camera(clip, poses, s.meshes, scene);
+
+  World& w = s.world;
+  for (size_t i = 0; i < s.meshes.size(); ++i) {
+    Instance instance;
+    instance.mesh = &s.meshes[i];
+    if (i < poses.size()) {
+      const RankLook look = materials.look(poses[i].rank);
+      instance.material = {look.material, look.colour, std::max(0.02f, look.roughness), look.rim, look.outline};
+      instance.opacity = std::max(look.opacity, 1e-3f);
+      instance.desaturation = look.desaturation;
+      instance.id = poses[i].frame;
+      instance.rank = poses[i].rank;
+    } else {
+      const PropSpec& p = scene.props[i - poses.size()];
+      instance.material = {"prop", linear(p.colour), 0.7f, 0.0f, scene.outline ? 1.0f : 0.0f};
+      instance.id = -1;
+      instance.rank = 0;
+    }
+    w.instances.push_back(instance);
+  }
+  w.floor.enabled = scene.floor.enabled;
+  w.floor.shadow_catcher = scene.image.alpha;  // on a transparent background only the shadows show
+  w.floor.height = floor_y;
+  w.floor.colour = linear(scene.floor.colour);
+  w.background = linear(scene.background);
+  w.key.direction = light_direction(s.camera, scene.lights.key);
+  w.key.colour = Eigen::Vector3f::Constant(static_cast<float>(scene.lights.key.intensity));
+  w.key.angular_radius = static_cast<float>(scene.lights.key.size / 2.0);
+  w.key.shadows = true;
+  w.fill.direction = light_direction(s.camera, scene.lights.fill);
+  w.fill.colour = Eigen::Vector3f::Constant(static_cast<float>(scene.lights.fill.intensity));
+  w.fill.angular_radius = static_cast<float>(scene.lights.fill.size / 2.0);
+  w.fill.shadows = false;
+  w.ambient.sky *= static_cast<float>(scene.lights.sky);
+  w.ambient.ground *= static_cast<float>(scene.lights.sky);
+
+  s.options.width = scene.image.width;
+  s.options.height = scene.image.height;
+  s.options.spp = scene.image.spp;
+  s.options.seed = static_cast<std::uint64_t>(scene.image.seed);
+  s.options.outline = scene.outline;
+  return s;
+}
+
+StrobeReport measure_strobe(const StrobeScene& scene, const Frame& frame) {
+  const int k = static_cast<int>(scene.poses.size());
+  const std::uint64_t poses_only = k >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << k) - 1;
+  std::vector<std::uint64_t> masks(frame.mask.size());
+  std::transform(frame.mask.begin(), frame.mask.end(), masks.begin(), [&](std::uint64_t m) { return m & poses_only; });
+  const OverlapReport overlap = measure_overlap(masks, frame.width, frame.height, k);
+  StrobeReport r;
+  r.width = frame.width;
+  r.height = frame.height;
+  for (int i = 0; i < k; ++i) {
+    const KeyPose& p = scene.poses[static_cast<size_t>(i)];
+    const Silhouette& s = overlap.silhouettes[static_cast<size_t>(i)];
+    r.poses.push_back({p.rank, p.frame, p.time, scene.world.instances[static_cast<size_t>(i)].opacity, s.bbox, s.coverage});
+  }
+  r.total_overlap = overlap.total;
+  for (const PairOverlap& o : overlap.pairs)
+    r.pairs.push_back({scene.poses[static_cast<size_t>(o.a)].rank, scene.poses[static_cast<size_t>(o.b)].rank, o.fraction});
+  return r;
+}
+
+}  // namespace synopsis

@@ -1,0 +1,80 @@
+// strobe.h — the plain strobe (paper section 6, "digital strobing"): the ranked key poses of a
+// clip superimposed at their true places in one ray-traced picture, rank 1 opaque, later ranks
+// as the materials file says (by default fading, desaturated ghosts: Figure 13).
+//
+// Building the scene (build_strobe):
+//   poses    the rig posed at each key pose's file frame (in parallel), one instance each, in
+//            rank order: instance i is rank i + 1, Instance::id = the file frame. Props follow
+//            the poses (id -1, rank 0) and are left out of the report.
+//   floor    at the lowest point the body reaches in the clip: the clip's lowest joint over all
+//            frames, less how far the mesh reaches below its lowest joint in the key poses. So
+//            a strobe of airborne poses still stands them above the right floor. With an alpha
+//            image the floor is a shadow catcher: only its shadows are drawn.
+//   camera   fixed when the scene gives eye and target; otherwise framing.h: perpendicular to
+//            the principal axis of the root's path over the shown span (first to last key
+//            frame), start on the left, every vertex of every pose and prop inside the margin.
+//            A clip that barely travels is seen from the side of its mean facing direction.
+//   lights   key and fill at azimuth / elevation relative to the camera (scene_file.h).
+// Reporting (measure_strobe): per pose its bbox and coverage, and the overlaps, from the
+// Frame's instance mask (overlap.h), by rank.
+//
+// Errors: InputError for key poses outside the clip, or more than 64 poses and props together.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include "illustrate/overlap.h"
+#include "motion/clip.h"
+#include "pipeline/key_poses.h"
+#include "render/renderer.h"
+#include "rig/skinning.h"
+#include "scene/material_file.h"
+#include "scene/scene_file.h"
+
+namespace synopsis {
+
+// Move-only: the World's instances point into `meshes`, which a move keeps and a copy would not.
+struct StrobeScene {
+  StrobeScene() = default;
+  StrobeScene(StrobeScene&&) = default;
+  StrobeScene& operator=(StrobeScene&&) = default;
+  StrobeScene(const StrobeScene&) = delete;
+  StrobeScene& operator=(const StrobeScene&) = delete;
+
+  std::vector<KeyPose> poses;        // by rank
+  std::vector<TriangleMesh> meshes;  // poses, then props; World instances point into it
+  World world;
+  Camera camera;
+  RenderOptions options;
+};
+
+// `props` are meshes in clip units, already placed (see load_props in the front).
+StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
+                         const MaterialLibrary& materials, std::vector<TriangleMesh> props = {});
+
+struct PoseReport {
+  int rank = 0;
+  int frame = 0;
+  double time = 0.0;
+  float opacity = 1.0f;
+  std::optional<std::array<int, 4>> bbox;  // pixels [x0, y0, x1, y1); none if not in the picture
+  double coverage = 0.0;
+};
+
+struct RankOverlap {
+  int rank_a = 0, rank_b = 0;
+  double fraction = 0.0;
+};
+
+struct StrobeReport {
+  int width = 0, height = 0;
+  std::vector<PoseReport> poses;  // by rank
+  double total_overlap = 0.0;
+  std::vector<RankOverlap> pairs;
+};
+
+StrobeReport measure_strobe(const StrobeScene& scene, const Frame& frame);
+
+}  // namespace synopsis

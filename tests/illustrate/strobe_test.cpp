@@ -1,0 +1,176 @@
+#include "illustrate/strobe.h"
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <limits>
+
+#include "illustrate/render_job.h"
+#include "io/frame_file.h"
+#include "rig/mannequin.h"
+#include "test_paths.h"
+#include "util/error.h"
+#include "util/parallel.h"
+
+namespace synopsis {
+namespace {
+
+const Clip& hop() {
+  static const Clip clip = load_clip(testing::source_path("scenes/clips/cmu_131_04_start_hop_stop.bvh"));
+  return clip;
+}
+
+std::vector<KeyPose> some_poses() {
+  // Ranks 1..4 at a stride, the hop (689) and two strides.
+  return {{1, 689, 689 * hop().motion.frame_time, 0.3, 0}, {2, 209, 209 * hop().motion.frame_time, 0.2, 0},
+          {3, 869, 869 * hop().motion.frame_time, 0.2, 0}, {4, 325, 325 * hop().motion.frame_time, 0.1, 0}};
+}
+
+SceneSpec small_scene() {
+  SceneSpec s;
+  s.clip = testing::source_path("scenes/clips/cmu_131_04_start_hop_stop.bvh");
+  s.image.width = 200;
+  s.image.height = 80;
+  s.image.spp = 4;
+  return s;
+}
+
+TEST(Strobe, InstancesFollowTheRankingAndFade) {
+  const Rig rig = make_mannequin(hop().skeleton);
+  const StrobeScene s = build_strobe(hop(), some_poses(), rig, small_scene(), default_materials());
+  ASSERT_EQ(s.world.instances.size(), 4u);
+  float previous = 2.0f;
+  for (size_t i = 0; i < 4; ++i) {
+    const Instance& inst = s.world.instances[i];
+    EXPECT_EQ(inst.rank, static_cast<int>(i) + 1);
+    EXPECT_EQ(inst.id, some_poses()[i].frame);
+    EXPECT_EQ(inst.mesh, &s.meshes[i]);
+    EXPECT_LE(inst.opacity, previous);
+    previous = inst.opacity;
+  }
+  EXPECT_EQ(s.world.instances[0].opacity, 1.0f);
+  EXPECT_LT(s.world.instances[3].opacity, 1.0f);
+}
+
+TEST(Strobe, TheFloorIsUnderEveryPoseAndTouchesTheLowest) {
+  const Rig rig = make_mannequin(hop().skeleton);
+  const StrobeScene s = build_strobe(hop(), some_poses(), rig, small_scene(), default_materials());
+  float lowest = std::numeric_limits<float>::infinity();
+  for (const TriangleMesh& m : s.meshes)
+    for (const Eigen::Vector3f& p : m.positions) lowest = std::min(lowest, p.y());
+  EXPECT_LE(s.world.floor.height, lowest + 1e-4f);
+  EXPECT_GT(s.world.floor.height, lowest - 0.5f);  // within half a unit (~3 cm) of the feet
+}
+
+TEST(Strobe, TheAutomaticCameraSeesEveryVertex) {
+  const Rig rig = make_mannequin(hop().skeleton);
+  const SceneSpec scene = small_scene();
+  const StrobeScene s = build_strobe(hop(), some_poses(), rig, scene, default_materials());
+  for (const TriangleMesh& m : s.meshes)
+    for (const Eigen::Vector3f& p : m.positions) {
+      const ImagePoint q = project(s.camera, p, scene.image.width, scene.image.height);
+      ASSERT_GT(q.depth, 0.0f);
+      ASSERT_GE(q.pixel.x(), -0.01f);
+      ASSERT_LE(q.pixel.x(), static_cast<float>(scene.image.width) + 0.01f);
+      ASSERT_GE(q.pixel.y(), -0.01f);
+      ASSERT_LE(q.pixel.y(), static_cast<float>(scene.image.height) + 0.01f);
+    }
+}
+
+TEST(Strobe, BadRequestsAreInputErrors) {
+  const Rig rig = make_mannequin(hop().skeleton);
+  EXPECT_THROW(build_strobe(hop(), {}, rig, small_scene(), default_materials()), InputError);
+  std::vector<KeyPose> outside = some_poses();
+  outside[1].frame = hop().motion.frame_count;
+  EXPECT_THROW(build_strobe(hop(), outside, rig, small_scene(), default_materials()), InputError);
+}
+
+TEST(Strobe, TheReportMeasuresWhatWasRendered) {
+  const RenderJobResult r = run_render_job(small_scene(), {});
+  const StrobeReport& rep = r.report;
+  EXPECT_EQ(rep.width, 200);
+  ASSERT_EQ(rep.poses.size(), 7u);
+  EXPECT_EQ(rep.pairs.size(), 21u);
+  for (const PoseReport& p : rep.poses) {
+    ASSERT_TRUE(p.bbox.has_value()) << p.rank;
+    EXPECT_GE((*p.bbox)[0], 0);
+    EXPECT_LE((*p.bbox)[2], 200);
+    EXPECT_GT(p.coverage, 0.0);
+  }
+  EXPECT_GE(rep.total_overlap, 0.0);
+  EXPECT_LE(rep.total_overlap, 1.0);
+}
+
+TEST(Strobe, OneThreadAndTwoGiveTheSamePicture) {
+  set_thread_count(1);
+  const RenderJobResult one = run_render_job(small_scene(), {});
+  set_thread_count(2);
+  const RenderJobResult two = run_render_job(small_scene(), {});
+  set_thread_count(0);
+  EXPECT_EQ(one.frame.rgba, two.frame.rgba);
+  EXPECT_EQ(one.frame.mask, two.frame.mask);
+  EXPECT_EQ(one.frame.depth, two.frame.depth);
+}
+
+TEST(Strobe, PropsAreDrawnButLeftOutOfTheReport) {
+  const auto dir = testing::scratch_dir("strobe_prop");
+  std::ofstream(dir / "box.obj") << "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nv -1 2 -1\nv 1 2 -1\nv 1 2 1\nv -1 2 1\n"
+                                    "f 1 2 3 4\nf 8 7 6 5\nf 1 5 6 2\nf 2 6 7 3\nf 3 7 8 4\nf 4 8 5 1\n";
+  SceneSpec scene = small_scene();
+  scene.selection.poses = 3;
+  PropSpec box;
+  box.obj = (dir / "box.obj").string();
+  box.scale = 3.0;
+  box.translate = Eigen::Vector3d(hop().motion.translation(700, 0).x(), 0.0, hop().motion.translation(700, 0).z() - 20.0);
+  scene.props.push_back(box);
+  const RenderJobResult r = run_render_job(scene, {});
+  ASSERT_EQ(r.strobe.world.instances.size(), 4u);
+  const Instance& prop = r.strobe.world.instances.back();
+  EXPECT_EQ(prop.id, -1);
+  EXPECT_EQ(prop.rank, 0);
+  EXPECT_EQ(prop.mesh->triangle_count(), 12);
+  EXPECT_FLOAT_EQ(prop.mesh->positions[6].y(), 6.0f);  // scaled by 3
+  EXPECT_EQ(r.report.poses.size(), 3u);
+  EXPECT_EQ(r.report.pairs.size(), 3u);
+  bool seen = false;  // the prop is framed and in the picture
+  for (std::uint64_t m : r.frame.mask) seen |= (m >> 3) & 1;
+  EXPECT_TRUE(seen);
+}
+
+TEST(Strobe, AnAlphaImageHasAShadowCatcherFloor) {
+  SceneSpec scene = small_scene();
+  scene.image.alpha = true;
+  const Rig rig = make_mannequin(hop().skeleton);
+  EXPECT_TRUE(build_strobe(hop(), some_poses(), rig, scene, default_materials()).world.floor.shadow_catcher);
+  EXPECT_FALSE(build_strobe(hop(), some_poses(), rig, small_scene(), default_materials()).world.floor.shadow_catcher);
+}
+
+// The bundled default scene, small: compared with tests/golden/ within a tolerance that admits
+// another CPU's rounding but not a changed picture. On failure the new picture and the diff are
+// left in the build folder to look at.
+TEST(Strobe, TheDefaultSceneMatchesItsGoldenImage) {
+  SceneSpec scene = read_scene_file(testing::source_path("scenes/default.json"));
+  scene.image.width = 240;
+  scene.image.height = 90;
+  scene.image.spp = 8;
+  const RenderJobResult r = run_render_job(scene, {});
+  FrameFileOptions files;
+  files.background = r.strobe.world.background;
+  write_frame("strobe_default_240x90.png", r.frame, files);
+  OIIO::ImageBuf golden(testing::source_path("tests/golden/strobe_default_240x90.png")), fresh("strobe_default_240x90.png");
+  ASSERT_TRUE(golden.read()) << "missing golden image; the new one is build/strobe_default_240x90.png";
+  ASSERT_TRUE(fresh.read());
+  const OIIO::ImageBufAlgo::CompareResults c = OIIO::ImageBufAlgo::compare(fresh, golden, 0.1f, 0.1f);
+  EXPECT_LT(c.meanerror, 2.0 / 255.0) << "see build/strobe_default_240x90.png";
+  EXPECT_LE(c.nfail, 24u) << "pixels off by more than 0.1; see build/strobe_default_240x90.png";
+  if (c.meanerror >= 2.0 / 255.0 || c.nfail > 24) {
+    OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(fresh, golden);
+    diff = OIIO::ImageBufAlgo::mul(diff, 4.0f);
+    diff.write("strobe_default_240x90_diff.png");
+  }
+}
+
+}  // namespace
+}  // namespace synopsis
