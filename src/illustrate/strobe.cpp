@@ -57,7 +57,7 @@ Camera place_camera(const Clip& clip, const std::vector<KeyPose>& poses, const s
   const Eigen::Vector3f up = c.up.cast<float>();
   if (c.eye) {
     const Eigen::Vector3f eye = c.eye->cast<float>(), target = c.target->cast<float>();
-    if (c.orthographic) return orthographic_camera(eye, target, up, static_cast<float>(c.view_height.value_or(1.0)));
+    if (c.orthographic) return orthographic_camera(eye, target, up, static_cast<float>(*c.view_height));
     return perspective_camera(eye, target, up, static_cast<float>(c.fov));
   }
   FramingRequest request;

@@ -74,6 +74,8 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
     s.camera.up = up->normalized();
   }
   if (cam.has("view_height")) s.camera.view_height = cam.number("view_height", 1.0, 1e-6, kHuge);
+  if (s.camera.orthographic && s.camera.eye && !s.camera.view_height)
+    cam.fail("view_height", "the height (world units) the image spans, for a fixed orthographic camera");
   cam.reject_unknown_keys();
 
   const JsonObject lights = root.object("lights");

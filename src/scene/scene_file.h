@@ -15,7 +15,8 @@
 //                "elevation": 12,                          degrees above the horizon (automatic)
 //                "margin": 0.06,                           fraction of the image on every side
 //                "eye": null, "target": null, "up": [0, 1, 0],   eye and target: a fixed camera
-//                "view_height": null},                     world units (orthographic, fixed camera)
+//                "view_height": null},                     world units the image spans (needed by
+//                                                          a fixed orthographic camera)
 //     "lights": {"key": {"azimuth": -37, "elevation": 52, "intensity": 1, "size": 8},
 //                "fill": {"azimuth": 42, "elevation": 15, "intensity": 0.25, "size": 20},
 //                "sky": 1},               azimuth/elevation in degrees from the camera's view:

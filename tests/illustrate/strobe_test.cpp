@@ -79,6 +79,23 @@ TEST(Strobe, TheAutomaticCameraSeesEveryVertex) {
     }
 }
 
+TEST(Strobe, ASceneCameraOverridesThePlacement) {
+  const Rig rig = make_mannequin(hop().skeleton);
+  SceneSpec scene = small_scene();
+  scene.camera.eye = Eigen::Vector3d(10, 20, 300);
+  scene.camera.target = Eigen::Vector3d(10, 15, 0);
+  scene.camera.fov = 35;
+  const StrobeScene s = build_strobe(hop(), some_poses(), rig, scene, default_materials());
+  EXPECT_TRUE(s.camera.eye.isApprox(Eigen::Vector3f(10, 20, 300)));
+  EXPECT_TRUE(s.camera.forward.isApprox(Eigen::Vector3f(0, -5, -300).normalized(), 1e-5f));
+  EXPECT_EQ(s.camera.vertical_fov, 35.0f);
+  scene.camera.orthographic = true;
+  scene.camera.view_height = 40.0;
+  const StrobeScene o = build_strobe(hop(), some_poses(), rig, scene, default_materials());
+  EXPECT_EQ(o.camera.projection, Camera::Projection::kOrthographic);
+  EXPECT_EQ(o.camera.view_height, 40.0f);
+}
+
 TEST(Strobe, BadRequestsAreInputErrors) {
   const Rig rig = make_mannequin(hop().skeleton);
   EXPECT_THROW(build_strobe(hop(), {}, rig, small_scene(), default_materials()), InputError);

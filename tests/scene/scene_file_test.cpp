@@ -87,6 +87,8 @@ TEST(SceneFile, BadScenesNameTheFieldAndWhatWasExpected) {
             "scenes/s.json: /camera/target: expected both \"eye\" and \"target\" for a fixed camera, or neither");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "camera": {"eye": [0, 1], "target": [0, 0, 0]}})"),
             "scenes/s.json: /camera/eye: expected an array of 3 numbers");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "camera": {"projection": "orthographic", "eye": [0, 1, 9], "target": [0, 1, 0]}})"),
+            "scenes/s.json: /camera/view_height: expected the height (world units) the image spans, for a fixed orthographic camera");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "selection": {"poses": 0}})"),
             "scenes/s.json: /selection/poses: expected a whole number in [1, 64]");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "selection": {"method": "best"}})"),
