@@ -77,6 +77,14 @@ void add_block(Aspect* a, int joint, int width, bool quaternion, double weight) 
 
 }  // namespace
 
+std::vector<int> analysis_file_frames(const Skeleton& skeleton, const Motion& motion, const AspectOptions& options) {
+  const std::optional<int> reference = options.keep_reference_frame ? std::nullopt : detect_reference_frame(skeleton, motion);
+  const int first = reference ? *reference + 1 : 0;
+  std::vector<int> frames = analysis_frames(std::max(0, motion.frame_count - first), motion.frame_rate(), options.analysis_rate);
+  for (int& f : frames) f += first;
+  return frames;
+}
+
 Aspects compute_aspects(const Skeleton& skeleton, const Motion& motion, const AspectOptions& options) {
   if (!(options.analysis_rate >= 0) || !std::isfinite(options.analysis_rate))
     throw InputError("analysis rate must be >= 0 frames per second (0 = every file frame)");

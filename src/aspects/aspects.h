@@ -68,4 +68,8 @@ struct Aspects {
 // frames of motion, an override naming no joint).
 Aspects compute_aspects(const Skeleton& skeleton, const Motion& motion, const AspectOptions& options = {});
 
+// The file frames compute_aspects analyses (its Aspects::frames), without computing anything else:
+// e.g. to know how many poses a clip can give. Options are not validated here.
+std::vector<int> analysis_file_frames(const Skeleton& skeleton, const Motion& motion, const AspectOptions& options);
+
 }  // namespace synopsis

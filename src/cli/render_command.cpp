@@ -25,7 +25,7 @@ namespace {
 struct RenderCommand {
   std::string input;
   AnalysisOptions analysis;
-  std::string asf, method, rig_mesh, rig_map, output, report, obj;
+  std::string asf, method, style, rig_mesh, rig_map, output, report, obj;
   std::optional<double> scale;
   std::optional<int> poses, width, height, spp, seed;
   int threads = 0;
@@ -41,6 +41,7 @@ SceneSpec scene_of(const RenderCommand& cmd) {
   if (!cmd.asf.empty()) s.asf = cmd.asf;
   if (cmd.scale) s.scale = *cmd.scale;
   if (!cmd.method.empty()) s.selection.method = cmd.method;
+  if (!cmd.style.empty()) s.style = cmd.style;
   if (cmd.poses) s.selection.poses = *cmd.poses;
   if (cmd.width) s.image.width = *cmd.width;
   if (cmd.height) s.image.height = *cmd.height;
@@ -83,9 +84,17 @@ nlohmann::json report_json(const RenderJobResult& r, const SceneSpec& scene, dou
   j["overlap"]["total"] = rep.total_overlap;
   j["overlap"]["pairs"] = nlohmann::json::array();
   for (const RankOverlap& o : rep.pairs) j["overlap"]["pairs"].push_back({o.rank_a, o.rank_b, o.fraction});
-  // Beyond the contract: what was rendered and what it cost.
+  // Beyond the contract: how the strobe chose, what was rendered and what it cost.
+  if (!r.decisions.empty()) {
+    j["candidates"] = nlohmann::json::array();
+    for (const PoseDecision& d : r.decisions) {
+      const KeyPose& p = r.key_poses.poses[static_cast<size_t>(d.candidate)];
+      j["candidates"].push_back({{"rank", p.rank}, {"frame", p.frame}, {"state", pose_state_name(d.state)},
+                                 {"overlap", d.overlap}, {"hides", d.hides}});
+    }
+  }
   j["clip"] = r.clip.path;
-  j["style"] = "strobe";
+  j["style"] = scene.style;
   j["method"] = scene.selection.method;
   j["spp"] = scene.image.spp;
   const RenderStats& st = r.frame.stats;
@@ -108,7 +117,7 @@ void run_render(RenderCommand& cmd) {
   FrameFileOptions files;
   files.alpha = scene.image.alpha;
   files.background = r.strobe.world.background;
-  files.metadata = {{"synopsis:clip", r.clip.path}, {"synopsis:style", "strobe"},
+  files.metadata = {{"synopsis:clip", r.clip.path}, {"synopsis:style", scene.style},
                     {"synopsis:frames", frames_text(r.report)}, {"synopsis:ranks", ranks_text(r.report)},
                     {"ImageDescription", std::filesystem::path(r.clip.path).filename().string() + ": " +
                                              std::to_string(r.report.poses.size()) + " key poses, frames " + frames_text(r.report)}};
@@ -139,6 +148,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--obj", state->obj, "Also write the posed meshes as OBJ (+ MTL with per-rank materials)");
   cmd->add_option("--poses", state->poses, "Number of key poses (default 7, or the scene's)")->check(CLI::Range(1, 64));
   cmd->add_option("--method", state->method, "rmds|mds|classical|pca|raw|uniform|simplify|kmedoids");
+  cmd->add_option("--style", state->style, "strobe (poses placed by their silhouettes, the default) or plain (all K as ranked)")
+      ->check(CLI::IsMember({"strobe", "plain"}));
   cmd->add_option("--width", state->width, "Image width in pixels")->check(CLI::Range(8, 16384));
   cmd->add_option("--height", state->height, "Image height in pixels")->check(CLI::Range(8, 16384));
   cmd->add_option("--spp", state->spp, "Samples per pixel")->check(CLI::Range(1, 4096));

@@ -1,6 +1,8 @@
 #include "illustrate/render_job.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 
 #include "render/renderer.h"
 #include "rig/mannequin.h"
@@ -27,6 +29,32 @@ std::vector<TriangleMesh> load_props(const SceneSpec& scene) {
   return props;
 }
 
+// The silhouettes of every candidate from one cheap pass, and the composition's verdicts. The
+// pass has a fixed width, so the verdicts do not depend on the size of the final picture.
+constexpr int kProbeWidth = 320;
+
+std::vector<PoseDecision> compose(const RenderJobResult& r, const SceneSpec& scene, const MaterialLibrary& materials,
+                                  const std::vector<TriangleMesh>& props, int requested) {
+  SceneSpec probe = scene;
+  probe.image.width = kProbeWidth;
+  probe.image.height = std::max(8, static_cast<int>(std::lround(static_cast<double>(scene.image.height) * probe.image.width /
+                                                                scene.image.width)));
+  probe.image.spp = 1;
+  probe.outline = false;
+  const StrobeScene s = build_strobe(r.clip, r.key_poses.poses, *r.rig, probe, materials, props);
+  RenderOptions options = s.options;
+  const Frame f = render(s.world, s.camera, options);
+  const int k = static_cast<int>(r.key_poses.poses.size());
+  const std::uint64_t poses_only = k >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << k) - 1;
+  std::vector<std::uint64_t> masks(f.mask.size());
+  std::transform(f.mask.begin(), f.mask.end(), masks.begin(), [&](std::uint64_t m) { return m & poses_only; });
+  CompositionOptions c;
+  c.opaque_overlap = scene.opaque_overlap;
+  c.hide_limit = scene.hide_limit;
+  c.extra_poses = scene.extra_poses;
+  return compose_strobe(masks, f.width, f.height, k, requested, c);
+}
+
 }  // namespace
 
 KeyPoseOptions key_pose_options(const SceneSpec& scene, const AspectOptions& aspects) {
@@ -51,8 +79,29 @@ RenderJobResult run_render_job(const SceneSpec& scene, const AspectOptions& aspe
   std::vector<TriangleMesh> props = load_props(scene);
   r.rig = std::make_unique<Rig>(scene.rig.kind == RigSpec::Kind::kObj ? bind_obj_mesh(scene.rig.mesh, r.clip.skeleton, {scene.rig.map})
                                                                       : make_mannequin(r.clip.skeleton));
-  r.key_poses = find_key_poses(r.clip, key_pose_options(scene, aspects));
-  r.strobe = build_strobe(r.clip, r.key_poses.poses, *r.rig, scene, materials, std::move(props));
+  KeyPoseOptions options = key_pose_options(scene, aspects);
+  const int requested = options.selection.poses;
+  const bool strobe = scene.style == "strobe";
+  if (strobe) {
+    const int frames = static_cast<int>(analysis_file_frames(r.clip.skeleton, r.clip.motion, aspects).size());
+    options.selection.poses = std::min({requested + scene.extra_poses, frames, kMaxInstances - static_cast<int>(props.size())});
+  }
+  r.key_poses = find_key_poses(r.clip, options);
+  std::vector<KeyPose> shown = r.key_poses.poses;
+  std::vector<bool> opaque(shown.size(), false);
+  if (strobe) {
+    r.decisions = compose(r, scene, materials, props, std::min(requested, static_cast<int>(shown.size())));
+    shown.clear();
+    opaque.clear();
+    for (const PoseDecision& d : r.decisions)
+      if (d.state != PoseState::kLeftOut) {
+        shown.push_back(r.key_poses.poses[static_cast<size_t>(d.candidate)]);
+        opaque.push_back(d.state == PoseState::kOpaque);
+      }
+  }
+  r.strobe = build_strobe(r.clip, shown, *r.rig, scene, materials, std::move(props));
+  for (size_t i = 0; i < opaque.size(); ++i)
+    if (opaque[i]) r.strobe.world.instances[i].opacity = 1.0f;
   r.frame = render(r.strobe.world, r.strobe.camera, r.strobe.options);
   r.report = measure_strobe(r.strobe, r.frame);
   return r;

@@ -5,12 +5,22 @@
 // the strobe (strobe.h), renders it and measures it. Nothing is written: the caller decides where
 // the picture, the report and the meshes go, so a failure leaves no half-written output.
 //
+// Styles:
+//   plain   the K ranked poses as they are, each with its rank's material.
+//   strobe  digital strobing (composition.h): the ranking is extended by extra_poses candidates
+//           (the first K of it are the K-pose answer: rankings nest), all candidates are
+//           rendered once at low resolution (320 pixels wide whatever the final size, so the
+//           verdicts do not change with it; one sample, no ink) for their silhouettes, the composition keeps, drops or ghosts each,
+//           and the kept poses are framed anew and rendered: opaque ones at full opacity in
+//           their rank's colour, ghosts with their rank's material.
+//
 // Errors: InputError from any reader or stage (bad files, impossible requests).
 #pragma once
 
 #include <memory>
 
 #include "aspects/aspects.h"
+#include "illustrate/composition.h"
 #include "illustrate/strobe.h"
 #include "motion/clip.h"
 #include "pipeline/key_poses.h"
@@ -22,7 +32,8 @@ namespace synopsis {
 
 struct RenderJobResult {
   Clip clip;
-  KeyPoseResult key_poses;
+  KeyPoseResult key_poses;              // every candidate (strobe: K + extra_poses)
+  std::vector<PoseDecision> decisions;  // strobe: one per candidate; plain: empty
   std::unique_ptr<Rig> rig;
   StrobeScene strobe;
   Frame frame;

@@ -54,6 +54,15 @@ TEST(Aspects, AnalysisFramesStepFromTheFileRateToTheAnalysisRate) {
   EXPECT_EQ(compute_aspects(r.skeleton, r.motion, every).frame_count(), 121);
 }
 
+TEST(Aspects, TheAnalysisFramesAreKnownWithoutComputingTheAspects) {
+  const Rig r = sliding_arm(1.0);
+  for (double rate : {30.0, 0.0, 45.0}) {
+    AspectOptions o = exact();
+    o.analysis_rate = rate;
+    EXPECT_EQ(analysis_file_frames(r.skeleton, r.motion, o), compute_aspects(r.skeleton, r.motion, o).frames) << rate;
+  }
+}
+
 TEST(Aspects, PositionsAndVelocitiesHaveKnownValues) {
   const double omega = kPi / 2;
   const Rig r = sliding_arm(omega);

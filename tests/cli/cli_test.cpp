@@ -222,7 +222,7 @@ const std::string kSmall = " --width 96 --height 48 --spp 2 --poses 3";
 
 TEST(Cli, RenderWritesThePictureAndTheReportShape) {
   const fs::path dir = testing::scratch_dir("cli_render");
-  const Result r = run("render " + kWalk + kSmall + " -o " + (dir / "walk.png").string() + " --report " +
+  const Result r = run("render " + kWalk + kSmall + " --style plain -o " + (dir / "walk.png").string() + " --report " +
                        (dir / "walk.json").string() + " --obj " + (dir / "walk.obj").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(lines(r.out), 1);
@@ -247,9 +247,27 @@ TEST(Cli, RenderWritesThePictureAndTheReportShape) {
   EXPECT_TRUE(j["overlap"]["total"].is_number());
   ASSERT_EQ(j["overlap"]["pairs"].size(), 3u);
   EXPECT_EQ(j["overlap"]["pairs"][0].size(), 3u);
+  EXPECT_FALSE(j.contains("candidates"));
   const std::string obj = slurp(dir / "walk.obj"), mtl = slurp(dir / "walk.mtl");
   EXPECT_NE(obj.find("usemtl"), std::string::npos);
   EXPECT_NE(mtl.find("newmtl"), std::string::npos);
+}
+
+TEST(Cli, TheStrobeReportsEveryCandidatesVerdict) {
+  const fs::path dir = testing::scratch_dir("cli_render_strobe");
+  const Result r = run("render " + kWalk + kSmall + " -o " + (dir / "walk.png").string() + " --report " + (dir / "walk.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "walk.json"));
+  EXPECT_EQ(j["style"], "strobe");
+  ASSERT_EQ(j["candidates"].size(), 3u + 4u);  // --poses 3 and 4 extra candidates
+  size_t shown = 0;
+  for (const nlohmann::json& c : j["candidates"]) {
+    const std::string state = c["state"];
+    EXPECT_TRUE(state == "opaque" || state == "ghost" || state == "left out") << state;
+    shown += state != "left out";
+  }
+  EXPECT_EQ(j["poses"].size(), shown);
+  EXPECT_EQ(j["overlap"]["pairs"].size(), shown * (shown - 1) / 2);
 }
 
 TEST(Cli, RenderWritesExrWithItsAovs) {

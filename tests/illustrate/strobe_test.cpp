@@ -105,7 +105,10 @@ TEST(Strobe, BadRequestsAreInputErrors) {
 }
 
 TEST(Strobe, TheReportMeasuresWhatWasRendered) {
-  const RenderJobResult r = run_render_job(small_scene(), {});
+  SceneSpec scene = small_scene();
+  scene.style = "plain";
+  const RenderJobResult r = run_render_job(scene, {});
+  EXPECT_TRUE(r.decisions.empty());
   const StrobeReport& rep = r.report;
   EXPECT_EQ(rep.width, 200);
   ASSERT_EQ(rep.poses.size(), 7u);
@@ -118,6 +121,24 @@ TEST(Strobe, TheReportMeasuresWhatWasRendered) {
   }
   EXPECT_GE(rep.total_overlap, 0.0);
   EXPECT_LE(rep.total_overlap, 1.0);
+}
+
+TEST(Strobe, CompositionLowersTheOverlapAndExplainsEveryCandidate) {
+  SceneSpec plain = small_scene(), strobe = small_scene();
+  plain.style = "plain";
+  const RenderJobResult p = run_render_job(plain, {}), s = run_render_job(strobe, {});
+  ASSERT_EQ(s.decisions.size(), 7u + 4u);  // K + extra_poses candidates
+  for (size_t i = 0; i < 7; ++i) EXPECT_EQ(s.key_poses.poses[i].frame, p.key_poses.poses[i].frame) << "rankings nest";
+  EXPECT_EQ(s.decisions[0].state, PoseState::kOpaque);
+  size_t shown = 0;
+  for (const PoseDecision& d : s.decisions) {
+    if (d.state == PoseState::kLeftOut) continue;
+    const PoseReport& r = s.report.poses[shown++];
+    EXPECT_EQ(r.rank, d.candidate + 1);
+    EXPECT_EQ(r.opacity == 1.0f, d.state == PoseState::kOpaque || d.candidate == 0) << r.rank;
+  }
+  EXPECT_EQ(shown, s.report.poses.size());
+  EXPECT_LT(s.report.total_overlap, p.report.total_overlap);
 }
 
 TEST(Strobe, OneThreadAndTwoGiveTheSamePicture) {
@@ -136,6 +157,7 @@ TEST(Strobe, PropsAreDrawnButLeftOutOfTheReport) {
   std::ofstream(dir / "box.obj") << "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nv -1 2 -1\nv 1 2 -1\nv 1 2 1\nv -1 2 1\n"
                                     "f 1 2 3 4\nf 8 7 6 5\nf 1 5 6 2\nf 2 6 7 3\nf 3 7 8 4\nf 4 8 5 1\n";
   SceneSpec scene = small_scene();
+  scene.style = "plain";
   scene.selection.poses = 3;
   PropSpec box;
   box.obj = (dir / "box.obj").string();

@@ -32,6 +32,7 @@ TEST(SceneFile, AClipAloneTakesEveryDefault) {
   EXPECT_EQ(s.image.width, 1280);
   EXPECT_EQ(s.image.spp, 16);
   EXPECT_TRUE(s.materials.empty());
+  EXPECT_EQ(s.style, "strobe");
   EXPECT_TRUE(s.output.empty());
 }
 
@@ -46,7 +47,8 @@ TEST(SceneFile, EveryFieldIsRead) {
     "floor": {"enabled": false, "colour": [0.5, 0.5, 0.5]},
     "background": "#000080",
     "props": [{"obj": "box.obj", "translate": [1, 2, 3], "scale": 2, "rotate": 90, "colour": "#ff0000"}],
-    "style": {"materials": "../materials/m.txt", "outline": false},
+    "style": {"name": "plain", "opaque_overlap": 0.2, "hide_limit": 0.4, "extra_poses": 2,
+              "materials": "../materials/m.txt", "outline": false},
     "image": {"width": 320, "height": 200, "spp": 4, "seed": 9, "alpha": true},
     "output": "../out/x.png", "report": "../out/x.json"})");
   EXPECT_EQ(s.clip, "/abs/jump.amc");
@@ -72,6 +74,10 @@ TEST(SceneFile, EveryFieldIsRead) {
   EXPECT_DOUBLE_EQ(s.props[0].rotate, 90.0);
   EXPECT_EQ(s.materials, "/data/materials/m.txt");
   EXPECT_FALSE(s.outline);
+  EXPECT_EQ(s.style, "plain");
+  EXPECT_DOUBLE_EQ(s.opaque_overlap, 0.2);
+  EXPECT_DOUBLE_EQ(s.hide_limit, 0.4);
+  EXPECT_EQ(s.extra_poses, 2);
   EXPECT_EQ(s.image.height, 200);
   EXPECT_TRUE(s.image.alpha);
   EXPECT_EQ(s.report, "/data/out/x.json");
