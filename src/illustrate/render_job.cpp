@@ -42,8 +42,7 @@ std::vector<PoseDecision> compose(const RenderJobResult& r, const SceneSpec& sce
   probe.image.spp = 1;
   probe.outline = false;
   const StrobeScene s = build_strobe(r.clip, r.key_poses.poses, *r.rig, probe, materials, props);
-  RenderOptions options = s.options;
-  const Frame f = render(s.world, s.camera, options);
+  const Frame f = render(s.world, s.camera, s.options);
   const int k = static_cast<int>(r.key_poses.poses.size());
   const std::uint64_t poses_only = k >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << k) - 1;
   std::vector<std::uint64_t> masks(f.mask.size());
@@ -82,15 +81,16 @@ RenderJobResult run_render_job(const SceneSpec& scene, const AspectOptions& aspe
   KeyPoseOptions options = key_pose_options(scene, aspects);
   const int requested = options.selection.poses;
   const bool strobe = scene.style == "strobe";
-  if (strobe) {
+  if (strobe) {  // the extra candidates, as many as the clip and the picture allow
     const int frames = static_cast<int>(analysis_file_frames(r.clip.skeleton, r.clip.motion, aspects).size());
-    options.selection.poses = std::min({requested + scene.extra_poses, frames, kMaxInstances - static_cast<int>(props.size())});
+    const int room = std::min(frames, kMaxInstances - static_cast<int>(props.size())) - requested;
+    options.selection.poses += std::clamp(room, 0, scene.extra_poses);
   }
   r.key_poses = find_key_poses(r.clip, options);
   std::vector<KeyPose> shown = r.key_poses.poses;
   std::vector<bool> opaque(shown.size(), false);
   if (strobe) {
-    r.decisions = compose(r, scene, materials, props, std::min(requested, static_cast<int>(shown.size())));
+    r.decisions = compose(r, scene, materials, props, requested);
     shown.clear();
     opaque.clear();
     for (const PoseDecision& d : r.decisions)
