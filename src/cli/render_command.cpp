@@ -93,6 +93,9 @@ nlohmann::json report_json(const RenderJobResult& r, const SceneSpec& scene, dou
                                  {"overlap", d.overlap}, {"hides", d.hides}});
     }
   }
+  if (r.layout)
+    j["layout"] = {{"energy_before", r.layout->energy_before}, {"energy_after", r.layout->energy_after},
+                   {"overlap_before", r.layout->overlap_before}, {"overlap_after", r.layout->overlap_after}};
   j["clip"] = r.clip.path;
   j["style"] = scene.style;
   j["method"] = scene.selection.method;
@@ -148,8 +151,10 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--obj", state->obj, "Also write the posed meshes as OBJ (+ MTL with per-rank materials)");
   cmd->add_option("--poses", state->poses, "Number of key poses (default 7, or the scene's)")->check(CLI::Range(1, 64));
   cmd->add_option("--method", state->method, "rmds|mds|classical|pca|raw|uniform|simplify|kmedoids");
-  cmd->add_option("--style", state->style, "strobe (poses placed by their silhouettes, the default) or plain (all K as ranked)")
-      ->check(CLI::IsMember({"strobe", "plain"}));
+  cmd->add_option("--style", state->style,
+                  "strobe (poses placed by their silhouettes, the default), plain (all K as ranked) or expanded "
+                  "(occluding poses moved apart)")
+      ->check(CLI::IsMember({"strobe", "plain", "expanded"}));
   cmd->add_option("--width", state->width, "Image width in pixels")->check(CLI::Range(8, 16384));
   cmd->add_option("--height", state->height, "Image height in pixels")->check(CLI::Range(8, 16384));
   cmd->add_option("--spp", state->spp, "Samples per pixel")->check(CLI::Range(1, 4096));

@@ -275,7 +275,7 @@ LayoutResult expand_layout(const std::vector<PoseEllipse>& ellipses, const Layou
   check_options(options);
   const size_t n = ellipses.size();
   const Energy energy(ellipses, options);
-  const Vector2d dir = layout_direction(ellipses);
+  const Vector2d dir = options.horizontal_only ? Vector2d::UnitX() : layout_direction(ellipses);
 
   LayoutResult out;
   const std::vector<Vector2d> zero(n, Vector2d::Zero());
@@ -301,7 +301,8 @@ LayoutResult expand_layout(const std::vector<PoseEllipse>& ellipses, const Layou
     const double t = options.start_temperature * std::pow(ratio, k / last);
     const size_t m = std::min(n - 1, static_cast<size_t>(uniform(engine) * static_cast<double>(n)));
     const double reach = options.step * ellipses[m].axes.x() * std::sqrt(t / options.start_temperature);
-    const Vector2d move((2 * uniform(engine) - 1) * reach, (2 * uniform(engine) - 1) * reach);
+    const double mx = (2 * uniform(engine) - 1) * reach, my = (2 * uniform(engine) - 1) * reach;
+    const Vector2d move(mx, options.horizontal_only ? 0.0 : my);
     const double accept = uniform(engine);  // drawn every iteration, so the sequence never depends on rejections
 
     const Vector2d old = p[m];

@@ -111,6 +111,10 @@ struct LayoutOptions {
   double step = 1.0;  // move half-side at the start temperature, in semi-major axes of the pose
   std::uint64_t seed = 1;
   std::optional<std::array<double, 4>> canvas;  // [x0, y0, x1, y1] pixels
+  // Moves along x only, and time order read left to right along +x instead of along the principal
+  // direction: for a picture whose x is horizontal in the world (and whose camera already puts
+  // the start on the left), the poses stay on their floor and time reads the way text does.
+  bool horizontal_only = false;
 };
 
 struct LayoutEnergy {  // weighted terms

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "illustrate/expanded_layout.h"
 #include "render/renderer.h"
 #include "rig/mannequin.h"
 #include "rig/obj_mesh.h"
@@ -33,25 +34,79 @@ std::vector<TriangleMesh> load_props(const SceneSpec& scene) {
 // pass has a fixed width, so the verdicts do not depend on the size of the final picture.
 constexpr int kProbeWidth = 320;
 
-std::vector<PoseDecision> compose(const RenderJobResult& r, const SceneSpec& scene, const MaterialLibrary& materials,
-                                  const std::vector<TriangleMesh>& props, int requested) {
+struct Probe {
+  StrobeScene scene;
+  Frame frame;
+  std::vector<std::uint64_t> masks;  // the poses' bits only
+};
+
+Probe probe_pass(const RenderJobResult& r, const SceneSpec& scene, const MaterialLibrary& materials,
+                 const std::vector<TriangleMesh>& props) {
   SceneSpec probe = scene;
   probe.image.width = kProbeWidth;
   probe.image.height = std::max(8, static_cast<int>(std::lround(static_cast<double>(scene.image.height) * probe.image.width /
                                                                 scene.image.width)));
   probe.image.spp = 1;
   probe.outline = false;
-  const StrobeScene s = build_strobe(r.clip, r.key_poses.poses, *r.rig, probe, materials, props);
-  const Frame f = render(s.world, s.camera, s.options);
+  Probe p;
+  p.scene = build_strobe(r.clip, r.key_poses.poses, *r.rig, probe, materials, props);
+  p.frame = render(p.scene.world, p.scene.camera, p.scene.options);
   const int k = static_cast<int>(r.key_poses.poses.size());
   const std::uint64_t poses_only = k >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << k) - 1;
-  std::vector<std::uint64_t> masks(f.mask.size());
-  std::transform(f.mask.begin(), f.mask.end(), masks.begin(), [&](std::uint64_t m) { return m & poses_only; });
+  p.masks.resize(p.frame.mask.size());
+  std::transform(p.frame.mask.begin(), p.frame.mask.end(), p.masks.begin(), [&](std::uint64_t m) { return m & poses_only; });
+  return p;
+}
+
+std::vector<PoseDecision> compose(const RenderJobResult& r, const SceneSpec& scene, const MaterialLibrary& materials,
+                                  const std::vector<TriangleMesh>& props, int requested) {
+  const Probe p = probe_pass(r, scene, materials, props);
+  const int k = static_cast<int>(r.key_poses.poses.size());
   CompositionOptions c;
   c.opaque_overlap = scene.opaque_overlap;
   c.hide_limit = scene.hide_limit;
   c.extra_poses = scene.extra_poses;
-  return compose_strobe(masks, f.width, f.height, k, requested, c);
+  return compose_strobe(p.masks, p.frame.width, p.frame.height, k, requested, c);
+}
+
+// Where the expanded layout moves each pose, in the world, and the annealer's energies.
+std::vector<Eigen::Vector3f> expand(const RenderJobResult& r, const SceneSpec& scene, const MaterialLibrary& materials,
+                                    const std::vector<TriangleMesh>& props, ExpandedLayoutReport* report) {
+  const Probe p = probe_pass(r, scene, materials, props);
+  const std::vector<KeyPose>& poses = r.key_poses.poses;
+  std::vector<size_t> by_time(poses.size());
+  for (size_t i = 0; i < by_time.size(); ++i) by_time[i] = i;
+  std::stable_sort(by_time.begin(), by_time.end(), [&](size_t a, size_t b) { return poses[a].frame < poses[b].frame; });
+  std::vector<PoseEllipse> ellipses;
+  std::vector<size_t> placed;  // rank index of each ellipse, in time order
+  for (size_t i : by_time)
+    if (auto e = ellipse_of(p.masks, p.frame.width, p.frame.height, static_cast<int>(i))) {
+      ellipses.push_back(*e);
+      placed.push_back(i);
+    }
+  std::vector<Eigen::Vector3f> shifts(poses.size(), Eigen::Vector3f::Zero());
+  report->overlap_before = measure_overlap(p.masks, p.frame.width, p.frame.height, static_cast<int>(poses.size())).total;
+  if (ellipses.size() < 2) return shifts;
+  LayoutOptions options;
+  options.horizontal_only = true;
+  const LayoutResult layout = expand_layout(ellipses, options);
+  report->energy_before = layout.energy_before;
+  report->energy_after = layout.energy_after;
+  const Camera& camera = p.scene.camera;
+  const Eigen::Vector3f right = camera.right().normalized();
+  for (size_t k = 0; k < placed.size(); ++k) {
+    const TriangleMesh& mesh = p.scene.meshes[placed[k]];
+    Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+    for (const Eigen::Vector3f& v : mesh.positions) centre += v;
+    centre /= static_cast<float>(mesh.positions.size());
+    const float depth = project(camera, centre, p.frame.width, p.frame.height).depth;
+    const float pixel = camera.projection == Camera::Projection::kOrthographic
+                            ? camera.view_height / static_cast<float>(p.frame.height)
+                            : 2.0f * depth * std::tan(camera.vertical_fov * 0.5f * static_cast<float>(kPi / 180.0)) /
+                                  static_cast<float>(p.frame.height);
+    shifts[placed[k]] = right * static_cast<float>(layout.offsets[k].x()) * pixel;
+  }
+  return shifts;
 }
 
 }  // namespace
@@ -99,11 +154,18 @@ RenderJobResult run_render_job(const SceneSpec& scene, const AspectOptions& aspe
         opaque.push_back(d.state == PoseState::kOpaque);
       }
   }
-  r.strobe = build_strobe(r.clip, shown, *r.rig, scene, materials, std::move(props));
+  std::vector<Eigen::Vector3f> shifts;
+  if (scene.style == "expanded") {
+    ExpandedLayoutReport layout;
+    shifts = expand(r, scene, materials, props, &layout);
+    r.layout = layout;
+  }
+  r.strobe = build_strobe(r.clip, shown, *r.rig, scene, materials, std::move(props), shifts);
   for (size_t i = 0; i < opaque.size(); ++i)
     if (opaque[i]) r.strobe.world.instances[i].opacity = 1.0f;
   r.frame = render(r.strobe.world, r.strobe.camera, r.strobe.options);
   r.report = measure_strobe(r.strobe, r.frame);
+  if (r.layout) r.layout->overlap_after = r.report.total_overlap;
   return r;
 }
 

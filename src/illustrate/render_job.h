@@ -13,11 +13,17 @@
 //           verdicts do not change with it; one sample, no ink) for their silhouettes, the composition keeps, drops or ghosts each,
 //           and the kept poses are framed anew and rendered: opaque ones at full opacity in
 //           their rank's colour, ghosts with their rank's material.
+//   expanded the spatially expanded layout (expanded_layout.h): the K poses' silhouettes from
+//           the same kind of pass give their ellipses; annealing (horizontal moves only, time
+//           order left to right, gap 0) finds new places; each pose is moved in 3-D along the
+//           camera's right by its offset times the pixel size at its depth (so it stays on the
+//           floor and its shadow and lighting stay right), then framed anew and rendered.
 //
 // Errors: InputError from any reader or stage (bad files, impossible requests).
 #pragma once
 
 #include <memory>
+#include <optional>
 
 #include "aspects/aspects.h"
 #include "illustrate/composition.h"
@@ -30,10 +36,16 @@
 
 namespace synopsis {
 
+struct ExpandedLayoutReport {
+  double energy_before = 0.0, energy_after = 0.0;    // the annealer's energy
+  double overlap_before = 0.0, overlap_after = 0.0;  // overlap.total of the pictures, before and after
+};
+
 struct RenderJobResult {
   Clip clip;
   KeyPoseResult key_poses;              // every candidate (strobe: K + extra_poses)
-  std::vector<PoseDecision> decisions;  // strobe: one per candidate; plain: empty
+  std::vector<PoseDecision> decisions;  // strobe: one per candidate; otherwise empty
+  std::optional<ExpandedLayoutReport> layout;  // expanded only
   std::unique_ptr<Rig> rig;
   StrobeScene strobe;
   Frame frame;

@@ -83,7 +83,9 @@ Camera place_camera(const Clip& clip, const std::vector<KeyPose>& poses, const s
 }  // namespace
 
 StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
-                         const MaterialLibrary& materials, std::vector<TriangleMesh> props) {
+                         const MaterialLibrary& materials, std::vector<TriangleMesh> props,
+                         const std::vector<Eigen::Vector3f>& shifts) {
+  SYNOPSIS_CHECK(shifts.empty() || shifts.size() == poses.size());
   if (poses.empty()) throw InputError("strobe: no key poses to draw");
   if (poses.size() + props.size() > static_cast<size_t>(kMaxInstances))
     throw InputError("strobe: " + std::to_string(poses.size()) + " poses and " + std::to_string(props.size()) +
@@ -98,6 +100,8 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
   StrobeScene s;
   s.poses = poses;
   s.meshes = pose_frames(rig, clip.skeleton, clip.motion, frames);
+  for (size_t i = 0; i < shifts.size(); ++i)
+    for (Eigen::Vector3f& v : s.meshes[i].positions) v += shifts[i];
   const float floor_y = floor_height(clip, poses, s.meshes);
   for (TriangleMesh& prop : props) s.meshes.push_back(std::move(prop));
   s.camera = place_camera(clip, poses, s.meshes, scene);

@@ -50,9 +50,11 @@ struct StrobeScene {
   RenderOptions options;
 };
 
-// `props` are meshes in clip units, already placed (see load_props in the front).
+// `props` are meshes in clip units, already placed. `shifts` (empty, or one per pose) moves each
+// posed mesh in the world before the floor and the camera are placed: the expanded layout.
 StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
-                         const MaterialLibrary& materials, std::vector<TriangleMesh> props = {});
+                         const MaterialLibrary& materials, std::vector<TriangleMesh> props = {},
+                         const std::vector<Eigen::Vector3f>& shifts = {});
 
 struct PoseReport {
   int rank = 0;

@@ -103,7 +103,7 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   }
 
   const JsonObject style = root.object("style");
-  s.style = style.choice("name", s.style, {"strobe", "plain"});
+  s.style = style.choice("name", s.style, {"strobe", "plain", "expanded"});
   s.opaque_overlap = style.number("opaque_overlap", s.opaque_overlap, 0.0, 1.0);
   s.hide_limit = style.number("hide_limit", s.hide_limit, 0.0, 1.0);
   s.extra_poses = style.integer("extra_poses", s.extra_poses, 0, 32);

@@ -29,7 +29,8 @@
 //     "props": [{"obj": "props/box.obj", "translate": [0, 0, 0], "scale": 1, "rotate": 0,
 //                "colour": "#b0aaa0"}],   extra OBJ meshes in clip units; rotate: degrees about up
 //     "style": {"name": "strobe",          strobe: poses placed by their silhouettes
-//                                          (illustrate/composition.h); plain: all K as they come
+//                                          (illustrate/composition.h); plain: all K as they come;
+//                                          expanded: moved apart (illustrate/expanded_layout.h)
 //               "opaque_overlap": 0.1, "hide_limit": 0.5, "extra_poses": 4,   strobe's rules
 //               "materials": null, "outline": true},   materials: a materials file (default built in)
 //     "image": {"width": 1280, "height": 720, "spp": 16, "seed": 1, "alpha": false},
@@ -115,7 +116,7 @@ struct SceneSpec {
   FloorSpec floor;
   Eigen::Vector3f background = Eigen::Vector3f::Ones();  // sRGB
   std::vector<PropSpec> props;
-  std::string style = "strobe";  // strobe | plain
+  std::string style = "strobe";  // strobe | plain | expanded
   double opaque_overlap = 0.1;    // strobe: composition.h
   double hide_limit = 0.5;
   int extra_poses = 4;

@@ -270,6 +270,17 @@ TEST(Cli, TheStrobeReportsEveryCandidatesVerdict) {
   EXPECT_EQ(j["overlap"]["pairs"].size(), shown * (shown - 1) / 2);
 }
 
+TEST(Cli, TheExpandedStyleReportsItsLayout) {
+  const fs::path dir = testing::scratch_dir("cli_render_expanded");
+  const Result r = run("render " + kWalk + kSmall + " --style expanded -o " + (dir / "walk.png").string() + " --report " +
+                       (dir / "walk.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "walk.json"));
+  for (const char* key : {"energy_before", "energy_after", "overlap_before", "overlap_after"})
+    EXPECT_TRUE(j["layout"][key].is_number()) << key;
+  EXPECT_EQ(j["layout"]["overlap_after"], j["overlap"]["total"]);
+}
+
 TEST(Cli, RenderWritesExrWithItsAovs) {
   const fs::path dir = testing::scratch_dir("cli_render_exr");
   const Result r = run("render " + kWalk + kSmall + " -o " + (dir / "walk.exr").string());

@@ -172,6 +172,22 @@ TEST(ExpandedLayout, AJumpInPlaceIsSpreadOutInTimeOrder) {
   EXPECT_NEAR(r.overlap_before, ellipse_overlap(e, zeros(e.size())), 1e-12);
 }
 
+TEST(ExpandedLayout, HorizontalOnlyMovesAlongXInTimeOrder) {
+  const std::vector<PoseEllipse> e = jump_in_place();
+  LayoutOptions o;
+  o.gap = 4;
+  o.horizontal_only = true;
+  const LayoutResult r = expand_layout(e, o);
+  for (const Vector2d& off : r.offsets) EXPECT_EQ(off.y(), 0.0);
+  EXPECT_LT(r.overlap_after, 0.3 * r.overlap_before);
+  for (size_t i = 1; i < e.size(); ++i)
+    EXPECT_GE(e[i].centre.x() + r.offsets[i].x(), e[i - 1].centre.x() + r.offsets[i - 1].x()) << i;
+  std::vector<PoseEllipse> backwards(e.rbegin(), e.rend());  // even when the poses drift leftwards
+  const LayoutResult b = expand_layout(backwards, o);
+  for (size_t i = 1; i < e.size(); ++i)
+    EXPECT_GE(backwards[i].centre.x() + b.offsets[i].x(), backwards[i - 1].centre.x() + b.offsets[i - 1].x()) << i;
+}
+
 TEST(ExpandedLayout, ALayoutWithoutOcclusionStaysAlmostUnchanged) {
   std::vector<PoseEllipse> e;
   for (int i = 0; i < 5; ++i) e.push_back(circle(30.0 * i, 50, 10));  // gaps of 10

@@ -4,6 +4,7 @@
 #include <OpenImageIO/imagebufalgo.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <limits>
 
@@ -139,6 +140,30 @@ TEST(Strobe, CompositionLowersTheOverlapAndExplainsEveryCandidate) {
   }
   EXPECT_EQ(shown, s.report.poses.size());
   EXPECT_LT(s.report.total_overlap, p.report.total_overlap);
+}
+
+TEST(Strobe, TheExpandedLayoutSeparatesJumpsInPlaceInTimeOrder) {
+  SceneSpec scene = small_scene();
+  scene.clip = testing::source_path("scenes/clips/cmu_49_03_jump_up_down_hop_one_foot.bvh");
+  scene.selection.poses = 5;
+  scene.style = "expanded";
+  const RenderJobResult r = run_render_job(scene, {});
+  ASSERT_TRUE(r.layout.has_value());
+  EXPECT_LT(r.layout->energy_after, r.layout->energy_before);
+  EXPECT_GT(r.layout->overlap_before, 0.3);  // jumping in place: the poses pile up
+  EXPECT_LT(r.layout->overlap_after, 0.3 * r.layout->overlap_before);
+  EXPECT_DOUBLE_EQ(r.layout->overlap_after, r.report.total_overlap);
+  // Left to right in time order, every pose on the same floor as before.
+  std::vector<std::pair<int, double>> by_time;
+  for (const PoseReport& p : r.report.poses) {
+    ASSERT_TRUE(p.bbox.has_value());
+    by_time.emplace_back(p.frame, ((*p.bbox)[0] + (*p.bbox)[2]) / 2.0);
+  }
+  std::sort(by_time.begin(), by_time.end());
+  for (size_t i = 1; i < by_time.size(); ++i) EXPECT_GT(by_time[i].second, by_time[i - 1].second) << i;
+  SceneSpec plain = scene;
+  plain.style = "plain";
+  EXPECT_FLOAT_EQ(run_render_job(plain, {}).strobe.world.floor.height, r.strobe.world.floor.height);
 }
 
 TEST(Strobe, OneThreadAndTwoGiveTheSamePicture) {
