@@ -211,30 +211,40 @@ TEST(Strobe, AnAlphaImageHasAShadowCatcherFloor) {
   EXPECT_FALSE(build_strobe(hop(), some_poses(), rig, small_scene(), default_materials()).world.floor.shadow_catcher);
 }
 
-// The bundled default scene, small: compared with tests/golden/ within a tolerance that admits
-// another CPU's rounding but not a changed picture. On failure the new picture and the diff are
-// left in the build folder to look at.
-TEST(Strobe, TheDefaultSceneMatchesItsGoldenImage) {
-  SceneSpec scene = read_scene_file(testing::source_path("scenes/default.json"));
-  scene.image.width = 240;
-  scene.image.height = 90;
+// A bundled scene in one style, small, against its image in tests/golden/ within a tolerance
+// that admits another CPU's rounding but not a changed picture. On failure the new picture and
+// the diff are left in the build folder to look at.
+void expect_golden(const std::string& scene_file, const std::string& style, int width, int height) {
+  SceneSpec scene = read_scene_file(testing::source_path("scenes/" + scene_file));
+  scene.style = style;
+  scene.image.width = width;
+  scene.image.height = height;
   scene.image.spp = 8;
   const RenderJobResult r = run_render_job(scene, {});
+  const std::string name = style + "_" + std::filesystem::path(scene_file).stem().string() + "_" + std::to_string(width) + "x" +
+                           std::to_string(height);
   FrameFileOptions files;
   files.background = r.strobe.world.background;
-  write_frame("strobe_default_240x90.png", r.frame, files);
-  OIIO::ImageBuf golden(testing::source_path("tests/golden/strobe_default_240x90.png")), fresh("strobe_default_240x90.png");
-  ASSERT_TRUE(golden.read()) << "missing golden image; the new one is build/strobe_default_240x90.png";
+  write_frame(name + ".png", r.frame, files);
+  OIIO::ImageBuf golden(testing::source_path("tests/golden/" + name + ".png")), fresh(name + ".png");
+  ASSERT_TRUE(golden.read()) << "missing golden image; the new one is build/" << name << ".png";
   ASSERT_TRUE(fresh.read());
   const OIIO::ImageBufAlgo::CompareResults c = OIIO::ImageBufAlgo::compare(fresh, golden, 0.1f, 0.1f);
-  EXPECT_LT(c.meanerror, 2.0 / 255.0) << "see build/strobe_default_240x90.png";
-  EXPECT_LE(c.nfail, 24u) << "pixels off by more than 0.1; see build/strobe_default_240x90.png";
+  EXPECT_LT(c.meanerror, 2.0 / 255.0) << "see build/" << name << ".png";
+  EXPECT_LE(c.nfail, 24u) << "pixels off by more than 0.1; see build/" << name << ".png";
   if (c.meanerror >= 2.0 / 255.0 || c.nfail > 24) {
     OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(fresh, golden);
     diff = OIIO::ImageBufAlgo::mul(diff, 4.0f);
-    diff.write("strobe_default_240x90_diff.png");
+    diff.write(name + "_diff.png");
   }
 }
+
+TEST(Strobe, TheDefaultSceneMatchesItsGoldenImageInEveryStyle) {
+  expect_golden("default.json", "strobe", 240, 90);
+  expect_golden("default.json", "plain", 240, 90);
+}
+
+TEST(Strobe, TheExpandedJumpsMatchTheirGoldenImage) { expect_golden("makehuman_jumps.json", "expanded", 240, 105); }
 
 }  // namespace
 }  // namespace synopsis
