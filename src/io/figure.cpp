@@ -6,6 +6,23 @@
 
 namespace synopsis::figure {
 
+Context canvas(cairo_surface_t* surface) {
+  Context cr(cairo_create(surface));
+  cairo_font_options_t* options = cairo_font_options_create();
+  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
+  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_SLIGHT);
+  cairo_set_font_options(cr.get(), options);
+  cairo_font_options_destroy(options);
+  return cr;
+}
+
+Context white_canvas(cairo_surface_t* surface) {
+  Context cr = canvas(surface);
+  cairo_set_source_rgb(cr.get(), 1, 1, 1);
+  cairo_paint(cr.get());
+  return cr;
+}
+
 void set_font(cairo_t* cr, double size, bool bold) {
   cairo_select_font_face(cr, kFont, CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(cr, size);

@@ -22,6 +22,11 @@ struct CairoDeleter {
 using Surface = std::unique_ptr<cairo_surface_t, CairoDeleter>;
 using Context = std::unique_ptr<cairo_t, CairoDeleter>;
 
+// A context drawing on `surface`, with the figures' text rendering: grey antialiasing, slight
+// hinting (the same glyphs on every machine's cairo, so re-drawn figures give the same bytes).
+Context canvas(cairo_surface_t* surface);
+// canvas() with the surface painted white first.
+Context white_canvas(cairo_surface_t* surface);
 void set_font(cairo_t* cr, double size, bool bold = false);
 double text_width(cairo_t* cr, const std::string& s);
 // Draws s with the point (ax, ay) of its ink box at (x, y): (0, 0) top-left, (0.5, 0.5) centre.

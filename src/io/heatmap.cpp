@@ -173,25 +173,11 @@ void draw_panel(cairo_t* cr, double x0, double y0, const HeatmapPanel& panel, co
   vertical_text(cr, "dissimilarity, scale 0 to 99th percentile", bar_right + 60, top + P / 2.0);
 }
 
-// ---- Output
-
-Context white_canvas(const Surface& surface) {
-  Context cr(cairo_create(surface.get()));
-  cairo_set_source_rgb(cr.get(), 1, 1, 1);
-  cairo_paint(cr.get());
-  cairo_font_options_t* options = cairo_font_options_create();
-  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
-  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_SLIGHT);
-  cairo_set_font_options(cr.get(), options);
-  cairo_font_options_destroy(options);
-  return cr;
-}
-
 }  // namespace
 
 void write_heatmap_png(const std::filesystem::path& path, const HeatmapPanel& panel, const HeatmapTime& time) {
   const Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, kHeatmapWidth, kHeatmapHeight));
-  const Context cr = white_canvas(surface);
+  const Context cr = white_canvas(surface.get());
   draw_panel(cr.get(), 0, 0, panel, time);
   write_png(path, surface.get());
 }
@@ -203,7 +189,7 @@ void write_heatmap_grid_png(const std::filesystem::path& path, std::span<const H
   const int columns = panels.size() > 1 ? 2 : 1;
   const Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, columns * kHeatmapWidth,
                                                    kHeatmapGridTitleHeight + rows * kHeatmapHeight));
-  const Context cr = white_canvas(surface);
+  const Context cr = white_canvas(surface.get());
   cairo_set_source_rgb(cr.get(), kInk, kInk, kInk);
   set_font(cr.get(), 18, true);
   text(cr.get(), title, columns * kHeatmapWidth / 2.0, kHeatmapGridTitleHeight / 2.0 + 4, 0.5, 0.5);

@@ -440,15 +440,8 @@ void write_selection_plot_png(const std::filesystem::path& path, const Selection
   const int rows_end = kSelectionPlotHeaderHeight + rows * kSelectionRowHeight;
   const int height = rows_end + kSelectionTimeCaptionHeight + (plot.curve ? kCurvePanelHeight : 0);
   const Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, kSelectionPlotWidth, height));
-  const Context context(cairo_create(surface.get()));
+  const Context context = white_canvas(surface.get());
   cairo_t* cr = context.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  cairo_font_options_t* options = cairo_font_options_create();
-  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
-  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_SLIGHT);
-  cairo_set_font_options(cr, options);
-  cairo_font_options_destroy(options);
 
   draw_header(cr, plot);
   for (int i = 0; i < rows; ++i) draw_row(cr, kSelectionPlotHeaderHeight + i * kSelectionRowHeight, plot.rows[i], plot);

@@ -21,15 +21,6 @@ using namespace figure;
 constexpr double kSideColours[3][3] = {
     {kInk, kInk, kInk}, {31 / 255.0, 119 / 255.0, 180 / 255.0}, {230 / 255.0, 110 / 255.0, 20 / 255.0}};
 
-Context canvas(cairo_surface_t* surface) {
-  Context cr(cairo_create(surface));
-  cairo_font_options_t* options = cairo_font_options_create();
-  cairo_font_options_set_antialias(options, CAIRO_ANTIALIAS_GRAY);
-  cairo_font_options_set_hint_style(options, CAIRO_HINT_STYLE_SLIGHT);
-  cairo_set_font_options(cr.get(), options);
-  cairo_font_options_destroy(options);
-  return cr;
-}
 
 // s centred on x, its ink's vertical middle at y.
 void centred_text(cairo_t* cr, const std::string& s, double x, double y) {
@@ -168,10 +159,8 @@ void write_pose_sheet_png(const std::filesystem::path& path, const PoseSheet& sh
   const int height = kPoseSheetTitleHeight + rows * row_height + (sheet.strobe ? row_height : 0);
 
   const Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
-  const Context context = canvas(surface.get());
+  const Context context = white_canvas(surface.get());
   cairo_t* cr = context.get();
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
   cairo_set_source_rgb(cr, kInk, kInk, kInk);
   set_font(cr, 16, true);
   centred_text(cr, sheet.title, width / 2.0, kPoseSheetTitleHeight / 2.0 + 2);
