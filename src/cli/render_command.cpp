@@ -58,15 +58,10 @@ SceneSpec scene_of(const RenderCommand& cmd) {
   return s;
 }
 
-std::string frames_text(const StrobeReport& r) {
+// "[a, b, c]" of one field of the shown poses, for image metadata.
+std::string list_text(const StrobeReport& r, int PoseReport::*field) {
   std::string s = "[";
-  for (const PoseReport& p : r.poses) s.append(s.size() > 1 ? ", " : "").append(std::to_string(p.frame));
-  return s + "]";
-}
-
-std::string ranks_text(const StrobeReport& r) {
-  std::string s = "[";
-  for (const PoseReport& p : r.poses) s.append(s.size() > 1 ? ", " : "").append(std::to_string(p.rank));
+  for (const PoseReport& p : r.poses) s.append(s.size() > 1 ? ", " : "").append(std::to_string(p.*field));
   return s + "]";
 }
 
@@ -117,13 +112,14 @@ void run_render(RenderCommand& cmd) {
   set_thread_count(cmd.threads);
   const RenderJobResult r = run_render_job(scene, cmd.analysis.resolve());
 
+  const std::string frames = list_text(r.report, &PoseReport::frame);
   FrameFileOptions files;
   files.alpha = scene.image.alpha;
   files.background = r.strobe.world.background;
   files.metadata = {{"synopsis:clip", r.clip.path}, {"synopsis:style", scene.style},
-                    {"synopsis:frames", frames_text(r.report)}, {"synopsis:ranks", ranks_text(r.report)},
+                    {"synopsis:frames", frames}, {"synopsis:ranks", list_text(r.report, &PoseReport::rank)},
                     {"ImageDescription", std::filesystem::path(r.clip.path).filename().string() + ": " +
-                                             std::to_string(r.report.poses.size()) + " key poses, frames " + frames_text(r.report)}};
+                                             std::to_string(r.report.poses.size()) + " key poses, frames " + frames}};
   write_frame(scene.output, r.frame, files);
   if (!cmd.obj.empty()) {
     std::vector<ObjGroup> groups;
@@ -137,7 +133,7 @@ void run_render(RenderCommand& cmd) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!scene.report.empty()) write_file_atomically(scene.report, report_json(r, scene, seconds).dump(2) + "\n");
   std::printf("%s: %zu key poses (frames %s), %dx%d, %d spp, overlap %.3f, %.2f s\n", scene.output.c_str(), r.report.poses.size(),
-              frames_text(r.report).c_str(), r.frame.width, r.frame.height, scene.image.spp, r.report.total_overlap, seconds);
+              frames.c_str(), r.frame.width, r.frame.height, scene.image.spp, r.report.total_overlap, seconds);
 }
 
 }  // namespace

@@ -51,10 +51,7 @@ Probe probe_pass(const RenderJobResult& r, const SceneSpec& scene, const Materia
   Probe p;
   p.scene = build_strobe(r.clip, r.key_poses.poses, *r.rig, probe, materials, props);
   p.frame = render(p.scene.world, p.scene.camera, p.scene.options);
-  const int k = static_cast<int>(r.key_poses.poses.size());
-  const std::uint64_t poses_only = k >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << k) - 1;
-  p.masks.resize(p.frame.mask.size());
-  std::transform(p.frame.mask.begin(), p.frame.mask.end(), p.masks.begin(), [&](std::uint64_t m) { return m & poses_only; });
+  p.masks = pose_masks(p.frame, static_cast<int>(r.key_poses.poses.size()));
   return p;
 }
 

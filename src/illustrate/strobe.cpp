@@ -149,12 +149,17 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
   return s;
 }
 
+std::vector<std::uint64_t> pose_masks(const Frame& frame, int poses) {
+  SYNOPSIS_CHECK(poses >= 0 && poses <= kMaxInstances);
+  const std::uint64_t keep = poses >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << poses) - 1;
+  std::vector<std::uint64_t> masks(frame.mask.size());
+  std::transform(frame.mask.begin(), frame.mask.end(), masks.begin(), [&](std::uint64_t m) { return m & keep; });
+  return masks;
+}
+
 StrobeReport measure_strobe(const StrobeScene& scene, const Frame& frame) {
   const int k = static_cast<int>(scene.poses.size());
-  const std::uint64_t poses_only = k >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << k) - 1;
-  std::vector<std::uint64_t> masks(frame.mask.size());
-  std::transform(frame.mask.begin(), frame.mask.end(), masks.begin(), [&](std::uint64_t m) { return m & poses_only; });
-  const OverlapReport overlap = measure_overlap(masks, frame.width, frame.height, k);
+  const OverlapReport overlap = measure_overlap(pose_masks(frame, k), frame.width, frame.height, k);
   StrobeReport r;
   r.width = frame.width;
   r.height = frame.height;

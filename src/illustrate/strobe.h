@@ -79,4 +79,7 @@ struct StrobeReport {
 
 StrobeReport measure_strobe(const StrobeScene& scene, const Frame& frame);
 
+// The frame's instance mask with only the poses' bits (instances 0..poses-1; props dropped).
+std::vector<std::uint64_t> pose_masks(const Frame& frame, int poses);
+
 }  // namespace synopsis
