@@ -169,6 +169,32 @@ float jitter(std::uint32_t i) {
   return static_cast<float>(i >> 8) * (1.0f / 16777216.0f);
 }
 
+// Sample k of pixel (x, y) on a jittered grid x grid pattern, the same in both raw loops.
+CameraRay sample_ray(const CameraRays& rays, int x, int y, int k, int grid, std::uint32_t id) {
+  const float g = static_cast<float>(grid);
+  return rays(static_cast<float>(x) + (static_cast<float>(k % grid) + jitter(2 * id)) / g,
+              static_cast<float>(y) + (static_cast<float>(k / grid) + jitter(2 * id + 1)) / g);
+}
+
+// A plain Embree ray along r up to tfar, with no hit yet.
+RTCRayHit ray_hit(const CameraRay& r, float tfar) {
+  RTCRayHit rh;
+  rh.ray.org_x = r.origin.x();
+  rh.ray.org_y = r.origin.y();
+  rh.ray.org_z = r.origin.z();
+  rh.ray.dir_x = r.direction.x();
+  rh.ray.dir_y = r.direction.y();
+  rh.ray.dir_z = r.direction.z();
+  rh.ray.tnear = 0.0f;
+  rh.ray.tfar = tfar;
+  rh.ray.time = 0.0f;
+  rh.ray.mask = ~0u;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
 void RawPrimary(benchmark::State& state) {
   configure_threads();
   const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1)), spp = static_cast<int>(state.range(2));
@@ -185,22 +211,8 @@ void RawPrimary(benchmark::State& state) {
       std::int64_t n = 0;
       for (int k = 0; k < spp; ++k) {
         const auto id = static_cast<std::uint32_t>((y * w + x) * spp + k);
-        const CameraRay r = rays(static_cast<float>(x) + (static_cast<float>(k % grid) + jitter(2 * id)) / static_cast<float>(grid),
-                                 static_cast<float>(y) + (static_cast<float>(k / grid) + jitter(2 * id + 1)) / static_cast<float>(grid));
-        RTCRayHit rh;
-        rh.ray.org_x = r.origin.x();
-        rh.ray.org_y = r.origin.y();
-        rh.ray.org_z = r.origin.z();
-        rh.ray.dir_x = r.direction.x();
-        rh.ray.dir_y = r.direction.y();
-        rh.ray.dir_z = r.direction.z();
-        rh.ray.tnear = 0.0f;
-        rh.ray.tfar = std::numeric_limits<float>::infinity();
-        rh.ray.time = 0.0f;
-        rh.ray.mask = ~0u;
-        rh.ray.id = 0;
-        rh.ray.flags = 0;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+        const CameraRay r = sample_ray(rays, x, y, k, grid, id);
+        RTCRayHit rh = ray_hit(r, std::numeric_limits<float>::infinity());
         rtcIntersect1(raw.tracer.scene(), &ctx, &rh);
         n += rh.hit.geomID != RTC_INVALID_GEOMETRY_ID;
       }
@@ -226,22 +238,8 @@ void RawShadow(benchmark::State& state) {
     rtcInitIntersectContext(&ctx);
     for (int k = 0; k < spp; ++k) {
       const auto id = static_cast<std::uint32_t>((y * w + x) * spp + k);
-      const CameraRay r = rays(static_cast<float>(x) + (static_cast<float>(k % grid) + jitter(2 * id)) / static_cast<float>(grid),
-                               static_cast<float>(y) + (static_cast<float>(k / grid) + jitter(2 * id + 1)) / static_cast<float>(grid));
-      RTCRayHit rh;
-      rh.ray.org_x = r.origin.x();
-      rh.ray.org_y = r.origin.y();
-      rh.ray.org_z = r.origin.z();
-      rh.ray.dir_x = r.direction.x();
-      rh.ray.dir_y = r.direction.y();
-      rh.ray.dir_z = r.direction.z();
-      rh.ray.tnear = 0.0f;
-      rh.ray.tfar = raw.tracer.floor_distance(r.origin, r.direction);
-      rh.ray.time = 0.0f;
-      rh.ray.mask = ~0u;
-      rh.ray.id = 0;
-      rh.ray.flags = 0;
-      rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+      const CameraRay r = sample_ray(rays, x, y, k, grid, id);
+      RTCRayHit rh = ray_hit(r, raw.tracer.floor_distance(r.origin, r.direction));
       rtcIntersect1(raw.tracer.scene(), &ctx, &rh);
       if (rh.ray.tfar == std::numeric_limits<float>::infinity()) continue;
       Eigen::Vector3f n(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z);
