@@ -90,6 +90,13 @@ std::string JsonObject::string(const std::string& key, const std::string& fallba
   return v->get<std::string>();
 }
 
+std::string JsonObject::text(const std::string& key, const std::string& fallback) const {
+  const nlohmann::json* v = get(key);
+  if (!v) return fallback;
+  if (!v->is_string()) fail(key, "a string");
+  return v->get<std::string>();
+}
+
 std::string JsonObject::choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices) const {
   const std::string s = string(key, fallback);
   for (const std::string& c : choices)
@@ -121,6 +128,21 @@ std::vector<int> JsonObject::integers(const std::string& key, int low, int high)
   for (const nlohmann::json& e : *v) {
     if (!e.is_number_integer() || e.get<long long>() < low || e.get<long long>() > high) fail(key, what);
     out.push_back(e.get<int>());
+  }
+  return out;
+}
+
+std::vector<double> JsonObject::numbers(const std::string& key, double low, double high) const {
+  const nlohmann::json* v = get(key);
+  if (!v) return {};
+  const std::string what = "an array of numbers in [" + shown(low) + ", " + shown(high) + "]";
+  if (!v->is_array()) fail(key, what);
+  std::vector<double> out;
+  for (const nlohmann::json& e : *v) {
+    if (!e.is_number()) fail(key, what);
+    const double d = e.get<double>();
+    if (!std::isfinite(d) || d < low || d > high) fail(key, what);
+    out.push_back(d);
   }
   return out;
 }

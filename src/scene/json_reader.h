@@ -28,10 +28,13 @@ class JsonObject {
   int integer(const std::string& key, int fallback, int low, int high) const;
   bool boolean(const std::string& key, bool fallback) const;
   std::string string(const std::string& key, const std::string& fallback) const;
+  // Like string(), but "" is a value too (e.g. a caption text, where "" means none).
+  std::string text(const std::string& key, const std::string& fallback) const;
   // One of `choices`.
   std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices) const;
   std::optional<Eigen::Vector3d> vector3(const std::string& key) const;
   std::vector<int> integers(const std::string& key, int low, int high) const;
+  std::vector<double> numbers(const std::string& key, double low, double high) const;
   // "#RRGGBB" or [r, g, b] in [0, 1], sRGB; returned as written (sRGB).
   std::optional<Eigen::Vector3f> colour(const std::string& key) const;
   // A nested object (empty if absent) and an array of objects.
