@@ -84,7 +84,7 @@ file(READ ${CMAKE_SOURCE_DIR}/materials/default.txt SYNOPSIS_DEFAULT_MATERIALS)
 configure_file(${CMAKE_SOURCE_DIR}/src/scene/default_materials.inc.in ${CMAKE_BINARY_DIR}/generated/default_materials.inc @ONLY)
 target_include_directories(synopsis_scene PRIVATE ${CMAKE_BINARY_DIR}/generated)
 synopsis_stage(illustrate PUBLIC synopsis_pipeline synopsis_render synopsis_scene)
-synopsis_stage(io PUBLIC synopsis_render PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO)
+synopsis_stage(io PUBLIC synopsis_illustrate PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO)
 if(TARGET io_tests)
   # The tests read what they wrote back: PNG and EXR through OpenImageIO, OBJ through tinyobjloader.
   target_link_libraries(io_tests PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO tinyobjloader::tinyobjloader)
