@@ -1,6 +1,7 @@
-// synopsis render CLIP|SCENE [--poses K] [--width W --height H --spp S] [--threads N]
-// -o out/NAME.png|.exr [--report FILE.json] [--obj FILE.obj]: the ranked key poses superimposed
-// in one ray-traced picture (the plain strobe).
+// synopsis render CLIP|SCENE [--style NAME] [--poses K] [--width W --height H --spp S] [--threads N]
+// -o out/NAME.png|.exr|.pdf|.svg [--report FILE.json] [--obj FILE.obj]: the ranked key poses
+// ray traced into one picture or page, in any style (illustrate/render_job.h).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -12,8 +13,8 @@
 #include "cli/commands.h"
 #include "illustrate/render_job.h"
 #include "io/atomic_file.h"
-#include "io/frame_file.h"
 #include "io/obj_export.h"
+#include "io/page_file.h"
 #include "scene/material_file.h"
 #include "util/error.h"
 #include "util/parallel.h"
@@ -25,11 +26,12 @@ namespace {
 struct RenderCommand {
   std::string input;
   AnalysisOptions analysis;
-  std::string asf, method, style, rig_mesh, rig_map, output, report, obj;
+  std::string asf, method, style, layout, rig_mesh, rig_map, output, report, obj;
   std::optional<double> scale;
-  std::optional<int> poses, width, height, spp, seed;
+  std::optional<int> poses, width, height, spp, seed, segments;
+  std::vector<int> rows;
   int threads = 0;
-  bool no_outline = false, alpha = false;
+  bool no_outline = false, alpha = false, trajectory = false, arrow = false;
 };
 
 bool is_scene(const std::string& path) { return std::filesystem::path(path).extension() == ".json"; }
@@ -45,6 +47,16 @@ SceneSpec scene_of(const RenderCommand& cmd) {
   if (cmd.poses) s.selection.poses = *cmd.poses;
   if (cmd.width) s.image.width = *cmd.width;
   if (cmd.height) s.image.height = *cmd.height;
+  if (cmd.width || cmd.height) s.image.sized = true;
+  if (!cmd.layout.empty()) s.layout = cmd.layout;
+  if (!cmd.rows.empty()) {
+    if (!std::is_sorted(cmd.rows.begin(), cmd.rows.end()) || std::adjacent_find(cmd.rows.begin(), cmd.rows.end()) != cmd.rows.end())
+      throw InputError("render: --rows expects poses per row growing from row to row, e.g. --rows 3 5 7");
+    s.rows = cmd.rows;
+  }
+  if (cmd.segments) s.max_segments = *cmd.segments;
+  if (cmd.trajectory) s.trajectory = true;
+  if (cmd.arrow) s.arrow = true;
   if (cmd.spp) s.image.spp = *cmd.spp;
   if (cmd.seed) s.image.seed = *cmd.seed;
   if (cmd.no_outline) s.outline = false;
@@ -65,7 +77,7 @@ std::string list_text(const StrobeReport& r, int PoseReport::*field) {
   return s + "]";
 }
 
-nlohmann::json report_json(const RenderJobResult& r, const SceneSpec& scene, double seconds) {
+nlohmann::json report_json(const RenderJobResult& r, double seconds) {
   const StrobeReport& rep = r.report;
   nlohmann::json j;
   j["width"] = rep.width;
@@ -74,7 +86,21 @@ nlohmann::json report_json(const RenderJobResult& r, const SceneSpec& scene, dou
   for (const PoseReport& p : rep.poses) {
     nlohmann::json pose = {{"rank", p.rank}, {"frame", p.frame}, {"time", p.time}, {"opacity", p.opacity}, {"coverage", p.coverage}};
     pose["bbox"] = p.bbox ? nlohmann::json(*p.bbox) : nlohmann::json(nullptr);
+    pose["ellipse"] = nullptr;
+    if (p.ellipse)
+      pose["ellipse"] = {{"centre", {p.ellipse->centre.x(), p.ellipse->centre.y()}},
+                         {"axes", {p.ellipse->axes.x(), p.ellipse->axes.y()}},
+                         {"angle", p.ellipse->angle}};
+    if (r.panels.size() > 1) pose["panel"] = p.panel;
     j["poses"].push_back(pose);
+  }
+  if (r.panels.size() > 1) {
+    j["panels"] = nlohmann::json::array();
+    for (const PanelResult& panel : r.panels) j["panels"].push_back({panel.rect.x, panel.rect.y, panel.rect.width, panel.rect.height});
+  }
+  if (!r.segments.empty()) {
+    j["segments"] = nlohmann::json::array();
+    for (const ClipSegment& seg : r.segments) j["segments"].push_back({{"first", seg.first}, {"last", seg.last}});
   }
   j["overlap"]["total"] = rep.total_overlap;
   j["overlap"]["pairs"] = nlohmann::json::array();
@@ -92,10 +118,10 @@ nlohmann::json report_json(const RenderJobResult& r, const SceneSpec& scene, dou
     j["layout"] = {{"energy_before", r.layout->energy_before}, {"energy_after", r.layout->energy_after},
                    {"overlap_before", r.layout->overlap_before}, {"overlap_after", r.layout->overlap_after}};
   j["clip"] = r.clip.path;
-  j["style"] = scene.style;
-  j["method"] = scene.selection.method;
-  j["spp"] = scene.image.spp;
-  const RenderStats& st = r.frame.stats;
+  j["style"] = r.scene.style;
+  j["method"] = r.scene.selection.method;
+  j["spp"] = r.scene.image.spp;
+  const RenderStats& st = r.stats;
   j["render"] = {{"rays", st.rays()}, {"seconds", st.total_seconds},
                  {"rays_per_second", st.total_seconds > 0 ? static_cast<double>(st.rays()) / st.total_seconds : 0.0}};
   j["seconds"] = seconds;
@@ -106,34 +132,36 @@ void run_render(RenderCommand& cmd) {
   const auto start = std::chrono::steady_clock::now();
   const SceneSpec scene = scene_of(cmd);
   if (scene.output.empty()) throw InputError("render: give an output file with -o FILE.png|FILE.exr (or \"output\" in the scene)");
-  if (!is_frame_file(scene.output)) throw InputError(scene.output + ": expected an output file ending in .png or .exr");
+  if (!is_page_file(scene.output)) throw InputError(scene.output + ": expected an output file ending in .png, .exr, .pdf or .svg");
   if (!cmd.obj.empty() && std::filesystem::path(cmd.obj).extension() != ".obj")
     throw InputError(cmd.obj + ": expected a mesh file ending in .obj");
   set_thread_count(cmd.threads);
   const RenderJobResult r = run_render_job(scene, cmd.analysis.resolve());
 
   const std::string frames = list_text(r.report, &PoseReport::frame);
-  FrameFileOptions files;
-  files.alpha = scene.image.alpha;
-  files.background = r.strobe.world.background;
-  files.metadata = {{"synopsis:clip", r.clip.path}, {"synopsis:style", scene.style},
-                    {"synopsis:frames", frames}, {"synopsis:ranks", list_text(r.report, &PoseReport::rank)},
-                    {"ImageDescription", std::filesystem::path(r.clip.path).filename().string() + ": " +
-                                             std::to_string(r.report.poses.size()) + " key poses, frames " + frames}};
-  write_frame(scene.output, r.frame, files);
+  const ImageMetadata metadata = {{"synopsis:clip", r.clip.path}, {"synopsis:style", r.scene.style},
+                                  {"synopsis:frames", frames}, {"synopsis:ranks", list_text(r.report, &PoseReport::rank)},
+                                  {"ImageDescription", std::filesystem::path(r.clip.path).filename().string() + ": " +
+                                                           std::to_string(r.report.poses.size()) + " key poses, frames " + frames}};
+  write_page(scene.output, r.page, metadata);
   if (!cmd.obj.empty()) {
     std::vector<ObjGroup> groups;
-    for (size_t i = 0; i < r.strobe.poses.size(); ++i) {
-      const Instance& inst = r.strobe.world.instances[i];
-      groups.push_back({"rank" + std::to_string(inst.rank) + "_frame" + std::to_string(inst.id), inst.mesh,
-                        inst.material.base_colour, inst.opacity});
+    for (size_t k = 0; k < r.panels.size(); ++k) {
+      const StrobeScene& shown = r.panels[k].scene;
+      for (size_t i = 0; i < shown.poses.size() && i < shown.world.instances.size(); ++i) {
+        const Instance& inst = shown.world.instances[i];
+        const std::string panel = r.panels.size() > 1 ? "panel" + std::to_string(k + 1) + "_" : "";
+        groups.push_back({panel + "rank" + std::to_string(inst.rank) + "_frame" + std::to_string(inst.id), inst.mesh,
+                          inst.material.base_colour, inst.opacity});
+      }
     }
     write_obj(cmd.obj, groups);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!scene.report.empty()) write_file_atomically(scene.report, report_json(r, scene, seconds).dump(2) + "\n");
-  std::printf("%s: %zu key poses (frames %s), %dx%d, %d spp, overlap %.3f, %.2f s\n", scene.output.c_str(), r.report.poses.size(),
-              frames.c_str(), r.frame.width, r.frame.height, scene.image.spp, r.report.total_overlap, seconds);
+  if (!scene.report.empty()) write_file_atomically(scene.report, report_json(r, seconds).dump(2) + "\n");
+  std::printf("%s: %s, %zu key poses (frames %s), %dx%d, %d spp, overlap %.3f, %.2f s\n", scene.output.c_str(),
+              r.scene.style.c_str(), r.report.poses.size(), frames.c_str(), r.page.width, r.page.height, r.scene.image.spp,
+              r.report.total_overlap, seconds);
 }
 
 }  // namespace
@@ -142,15 +170,22 @@ void add_render_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("render", "Ray-trace the ranked key poses of a clip into one picture (a strobe)");
   auto state = std::make_shared<RenderCommand>();
   cmd->add_option("INPUT", state->input, "A clip (.bvh, .amc) or a scene file (.json, see scenes/)")->required();
-  cmd->add_option("-o,--output", state->output, "Picture to write: .png (8-bit sRGB) or .exr (linear, with depth, ids, normals)");
+  cmd->add_option("-o,--output", state->output,
+                  "Picture to write: .png (8-bit sRGB), .exr (linear, with depth, ids, normals), .pdf or .svg (vector marks)");
   cmd->add_option("--report", state->report, "Write a JSON report: pose boxes, coverage and overlaps");
   cmd->add_option("--obj", state->obj, "Also write the posed meshes as OBJ (+ MTL with per-rank materials)");
   cmd->add_option("--poses", state->poses, "Number of key poses (default 7, or the scene's)")->check(CLI::Range(1, 64));
   cmd->add_option("--method", state->method, "rmds|mds|classical|pca|raw|uniform|simplify|kmedoids");
   cmd->add_option("--style", state->style,
-                  "strobe (poses placed by their silhouettes, the default), plain (all K as ranked) or expanded "
-                  "(occluding poses moved apart)")
-      ->check(CLI::IsMember({"strobe", "plain", "expanded"}));
+                  "strobe (poses placed by their silhouettes, the default), plain (all K as ranked), expanded (occluding "
+                  "poses moved apart), thumbnail, strip (storyboard), rows (the hierarchy), panels (a comic page from "
+                  "--layout), segments (one view per part of a winding path)")
+      ->check(CLI::IsMember({"strobe", "plain", "expanded", "thumbnail", "strip", "rows", "panels", "segments"}));
+  cmd->add_option("--layout", state->layout, "panels: a template in layout/ (e.g. grid-2x2, strip-4, page-3rows) or a layout file");
+  cmd->add_option("--rows", state->rows, "rows: poses per row (default 3 5 7)")->check(CLI::Range(1, 64));
+  cmd->add_option("--segments", state->segments, "segments: at most this many views (default 4)")->check(CLI::Range(1, 16));
+  cmd->add_flag("--trajectory", state->trajectory, "Draw the root's path on the floor, in front of the figures");
+  cmd->add_flag("--arrow", state->arrow, "Draw an arrow the way the action goes");
   cmd->add_option("--width", state->width, "Image width in pixels")->check(CLI::Range(8, 16384));
   cmd->add_option("--height", state->height, "Image height in pixels")->check(CLI::Range(8, 16384));
   cmd->add_option("--spp", state->spp, "Samples per pixel")->check(CLI::Range(1, 4096));

@@ -4,8 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "illustrate/expanded_layout.h"
-#include "render/renderer.h"
+#include "illustrate/styles.h"
 #include "rig/mannequin.h"
 #include "rig/obj_mesh.h"
 #include "rig/obj_rig.h"
@@ -30,80 +29,23 @@ std::vector<TriangleMesh> load_props(const SceneSpec& scene) {
   return props;
 }
 
-// The silhouettes of every candidate from one cheap pass, and the composition's verdicts. The
-// pass has a fixed width, so the verdicts do not depend on the size of the final picture.
-constexpr int kProbeWidth = 320;
-
-struct Probe {
-  StrobeScene scene;
-  Frame frame;
-  std::vector<std::uint64_t> masks;  // the poses' bits only
-};
-
-Probe probe_pass(const RenderJobResult& r, const SceneSpec& scene, const MaterialLibrary& materials,
-                 const std::vector<TriangleMesh>& props) {
-  SceneSpec probe = scene;
-  probe.image.width = kProbeWidth;
-  probe.image.height = std::max(8, static_cast<int>(std::lround(static_cast<double>(scene.image.height) * probe.image.width /
-                                                                scene.image.width)));
-  probe.image.spp = 1;
-  probe.outline = false;
-  Probe p;
-  p.scene = build_strobe(r.clip, r.key_poses.poses, *r.rig, probe, materials, props);
-  p.frame = render(p.scene.world, p.scene.camera, p.scene.options);
-  p.masks = pose_masks(p.frame, static_cast<int>(r.key_poses.poses.size()));
-  return p;
-}
-
-std::vector<PoseDecision> compose(const RenderJobResult& r, const SceneSpec& scene, const MaterialLibrary& materials,
-                                  const std::vector<TriangleMesh>& props, int requested) {
-  const Probe p = probe_pass(r, scene, materials, props);
-  const int k = static_cast<int>(r.key_poses.poses.size());
-  CompositionOptions c;
-  c.opaque_overlap = scene.opaque_overlap;
-  c.hide_limit = scene.hide_limit;
-  c.extra_poses = scene.extra_poses;
-  return compose_strobe(p.masks, p.frame.width, p.frame.height, k, requested, c);
-}
-
-// Where the expanded layout moves each pose, in the world, and the annealer's energies.
-std::vector<Eigen::Vector3f> expand(const RenderJobResult& r, const SceneSpec& scene, const MaterialLibrary& materials,
-                                    const std::vector<TriangleMesh>& props, ExpandedLayoutReport* report) {
-  const Probe p = probe_pass(r, scene, materials, props);
-  const std::vector<KeyPose>& poses = r.key_poses.poses;
-  std::vector<size_t> by_time(poses.size());
-  for (size_t i = 0; i < by_time.size(); ++i) by_time[i] = i;
-  std::stable_sort(by_time.begin(), by_time.end(), [&](size_t a, size_t b) { return poses[a].frame < poses[b].frame; });
-  std::vector<PoseEllipse> ellipses;
-  std::vector<size_t> placed;  // rank index of each ellipse, in time order
-  for (size_t i : by_time)
-    if (auto e = ellipse_of(p.masks, p.frame.width, p.frame.height, static_cast<int>(i))) {
-      ellipses.push_back(*e);
-      placed.push_back(i);
+// The page's report: every panel's poses, moved to page pixels, and their overlaps.
+StrobeReport page_report(const Page& page, const std::vector<PanelResult>& panels) {
+  StrobeReport r;
+  r.width = page.width;
+  r.height = page.height;
+  for (size_t k = 0; k < panels.size(); ++k) {
+    const PageRect& at = panels[k].rect;
+    for (PoseReport p : panels[k].report.poses) {
+      p.panel = static_cast<int>(k);
+      if (p.bbox) *p.bbox = {(*p.bbox)[0] + at.x, (*p.bbox)[1] + at.y, (*p.bbox)[2] + at.x, (*p.bbox)[3] + at.y};
+      if (p.ellipse) p.ellipse->centre += Eigen::Vector2d(at.x, at.y);
+      r.poses.push_back(p);
     }
-  std::vector<Eigen::Vector3f> shifts(poses.size(), Eigen::Vector3f::Zero());
-  report->overlap_before = measure_overlap(p.masks, p.frame.width, p.frame.height, static_cast<int>(poses.size())).total;
-  if (ellipses.size() < 2) return shifts;
-  LayoutOptions options;
-  options.horizontal_only = true;
-  const LayoutResult layout = expand_layout(ellipses, options);
-  report->energy_before = layout.energy_before;
-  report->energy_after = layout.energy_after;
-  const Camera& camera = p.scene.camera;
-  const Eigen::Vector3f right = camera.right().normalized();
-  for (size_t k = 0; k < placed.size(); ++k) {
-    const TriangleMesh& mesh = p.scene.meshes[placed[k]];
-    Eigen::Vector3f centre = Eigen::Vector3f::Zero();
-    for (const Eigen::Vector3f& v : mesh.positions) centre += v;
-    centre /= static_cast<float>(mesh.positions.size());
-    const float depth = project(camera, centre, p.frame.width, p.frame.height).depth;
-    const float pixel = camera.projection == Camera::Projection::kOrthographic
-                            ? camera.view_height / static_cast<float>(p.frame.height)
-                            : 2.0f * depth * std::tan(camera.vertical_fov * 0.5f * static_cast<float>(kPi / 180.0)) /
-                                  static_cast<float>(p.frame.height);
-    shifts[placed[k]] = right * static_cast<float>(layout.offsets[k].x()) * pixel;
+    r.total_overlap += panels[k].report.total_overlap;
+    r.pairs.insert(r.pairs.end(), panels[k].report.pairs.begin(), panels[k].report.pairs.end());
   }
-  return shifts;
+  return r;
 }
 
 }  // namespace
@@ -120,49 +62,55 @@ KeyPoseOptions key_pose_options(const SceneSpec& scene, const AspectOptions& asp
   return o;
 }
 
-RenderJobResult run_render_job(const SceneSpec& scene, const AspectOptions& aspects) {
+std::pair<int, int> style_size(const SceneSpec& scene, int poses) {
+  if (scene.image.sized) return {scene.image.width, scene.image.height};
+  if (scene.style == "thumbnail") return {320, 180};
+  if (scene.style == "strip") return {std::min(16384, 240 * poses + 2 * kPageMargin), 420};
+  if (scene.style == "rows")
+    return {std::min(16384, 200 * scene.rows.back() + 2 * kPageMargin), 300 * static_cast<int>(scene.rows.size()) + 2 * kPageMargin};
+  if (scene.style == "segments") return {1600, 900};
+  return {1280, 720};  // panels: the template's, decided by panel_styles
+}
+
+RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspects) {
   RenderJobResult r;
+  r.scene = spec;
   LoadOptions load;
-  load.scale = scene.scale;
-  load.asf_path = scene.asf;
-  r.clip = load_clip(scene.clip, load);
-  const MaterialLibrary materials = scene.materials.empty() ? default_materials() : read_material_file(scene.materials);
-  std::vector<TriangleMesh> props = load_props(scene);
-  r.rig = std::make_unique<Rig>(scene.rig.kind == RigSpec::Kind::kObj ? bind_obj_mesh(scene.rig.mesh, r.clip.skeleton, {scene.rig.map})
-                                                                      : make_mannequin(r.clip.skeleton));
-  KeyPoseOptions options = key_pose_options(scene, aspects);
-  const int requested = options.selection.poses;
-  const bool strobe = scene.style == "strobe";
-  if (strobe) {  // the extra candidates, as many as the clip and the picture allow
-    const int frames = static_cast<int>(analysis_file_frames(r.clip.skeleton, r.clip.motion, aspects).size());
-    const int room = std::min(frames, kMaxInstances - static_cast<int>(props.size())) - requested;
-    options.selection.poses += std::clamp(room, 0, scene.extra_poses);
+  load.scale = spec.scale;
+  load.asf_path = spec.asf;
+  r.clip = load_clip(spec.clip, load);
+  const MaterialLibrary materials = spec.materials.empty() ? default_materials() : read_material_file(spec.materials);
+  const std::vector<TriangleMesh> props = load_props(spec);
+  r.rig = std::make_unique<Rig>(spec.rig.kind == RigSpec::Kind::kObj ? bind_obj_mesh(spec.rig.mesh, r.clip.skeleton, {spec.rig.map})
+                                                                     : make_mannequin(r.clip.skeleton));
+  const StyleInputs in{*r.rig, materials, props, aspects};
+  const std::string& style = spec.style;
+  if (style == "strip" || style == "rows" || style == "panels") {
+    render_pose_panels(in, &r);
+  } else if (style == "segments") {
+    render_segments(in, &r);
+  } else {
+    const auto [width, height] = style_size(spec, spec.selection.poses);
+    r.scene.image.width = width;
+    r.scene.image.height = height;
+    if (style == "thumbnail" && !spec.image.sized) r.scene.image.spp = std::min(spec.image.spp, 8);
+    OnePicture one = render_one_picture(in, r.clip, r.scene);
+    r.key_poses = std::move(one.key_poses);
+    r.decisions = std::move(one.decisions);
+    r.layout = one.layout;
+    r.stats = one.stats;
+    r.page.width = width;
+    r.page.height = height;
+    r.page.background = spec.background;
+    r.page.alpha = spec.image.alpha;
+    if (spec.trajectory || spec.arrow) {
+      const std::vector<PageMark> cues = pose_cues(r.clip, one.panel, spec);
+      r.page.marks.insert(r.page.marks.end(), cues.begin(), cues.end());
+    }
+    r.page.panels.push_back({one.panel.rect, std::move(one.frame)});
+    r.panels.push_back(std::move(one.panel));
   }
-  r.key_poses = find_key_poses(r.clip, options);
-  std::vector<KeyPose> shown = r.key_poses.poses;
-  std::vector<bool> opaque(shown.size(), false);
-  if (strobe) {
-    r.decisions = compose(r, scene, materials, props, requested);
-    shown.clear();
-    opaque.clear();
-    for (const PoseDecision& d : r.decisions)
-      if (d.state != PoseState::kLeftOut) {
-        shown.push_back(r.key_poses.poses[static_cast<size_t>(d.candidate)]);
-        opaque.push_back(d.state == PoseState::kOpaque);
-      }
-  }
-  std::vector<Eigen::Vector3f> shifts;
-  if (scene.style == "expanded") {
-    ExpandedLayoutReport layout;
-    shifts = expand(r, scene, materials, props, &layout);
-    r.layout = layout;
-  }
-  r.strobe = build_strobe(r.clip, shown, *r.rig, scene, materials, std::move(props), shifts);
-  for (size_t i = 0; i < opaque.size(); ++i)
-    if (opaque[i]) r.strobe.world.instances[i].opacity = 1.0f;
-  r.frame = render(r.strobe.world, r.strobe.camera, r.strobe.options);
-  r.report = measure_strobe(r.strobe, r.frame);
-  if (r.layout) r.layout->overlap_after = r.report.total_overlap;
+  r.report = page_report(r.page, r.panels);
   return r;
 }
 

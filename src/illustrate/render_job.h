@@ -5,19 +5,41 @@
 // the strobe (strobe.h), renders it and measures it. Nothing is written: the caller decides where
 // the picture, the report and the meshes go, so a failure leaves no half-written output.
 //
-// Styles:
-//   plain   the K ranked poses as they are, each with its rank's material.
-//   strobe  digital strobing (composition.h): the ranking is extended by extra_poses candidates
-//           (the first K of it are the K-pose answer: rankings nest), all candidates are
-//           rendered once at low resolution (320 pixels wide whatever the final size, so the
-//           verdicts do not change with it; one sample, no ink) for their silhouettes, the composition keeps, drops or ghosts each,
-//           and the kept poses are framed anew and rendered: opaque ones at full opacity in
-//           their rank's colour, ghosts with their rank's material.
-//   expanded the spatially expanded layout (expanded_layout.h): the K poses' silhouettes from
-//           the same kind of pass give their ellipses; annealing (horizontal moves only, time
-//           order left to right, gap 0) finds new places; each pose is moved in 3-D along the
-//           camera's right by its offset times the pixel size at its depth (so it stays on the
-//           floor and its shadow and lighting stay right), then framed anew and rendered.
+// Styles (the picture is width x height whatever the style; a scene that gives no size gets the
+// style's default, style_size()):
+//   plain     the K ranked poses as they are, each with its rank's material. 1280 x 720.
+//   strobe    digital strobing (composition.h): the ranking is extended by extra_poses
+//             candidates (the first K of it are the K-pose answer: rankings nest), all candidates
+//             are rendered once at low resolution (320 pixels wide whatever the final size, so
+//             the verdicts do not change with it; one sample, no ink) for their silhouettes, the
+//             composition keeps, drops or ghosts each, and the kept poses are framed anew and
+//             rendered: opaque ones at full opacity in their rank's colour, ghosts with their
+//             rank's material. 1280 x 720.
+//   expanded  the spatially expanded layout (expanded_layout.h): the K poses' silhouettes from
+//             the same kind of pass give their ellipses; annealing (horizontal moves only, time
+//             order left to right, gap 0) finds new places; each pose is moved in 3-D along the
+//             camera's right by its offset times the pixel size at its depth (so it stays on the
+//             floor and its shadow and lighting stay right), then framed anew and rendered.
+//   thumbnail section 7.3 / Figure 13: rank 1 opaque and the next thumbnail_poses - 1 ranks as
+//             low-contrast ghosts (the composition still leaves out one that would bury rank 1);
+//             thumbnail_poses 1 is the first-selected pose alone. 320 x 180, at most 8 spp.
+//   strip     a storyboard: the K poses in time order, one panel each, side by side, with the
+//             same view and scale in every panel (panel_camera.h) and a caption (rank, time).
+//             240 x 420 a panel.
+//   rows      the hierarchy of Figure 5: one row per entry of `rows` (3, 5, 7), row r showing the
+//             first rows[r] ranked poses; every pose keeps its column (its place in time among
+//             the largest row's poses), so the rows read as the binary partition of the clip
+//             the selection made. 7 x 200 by 3 x 300 by default.
+//   panels    a comic page from a layout template (scene/layout_file.h): as many poses as the
+//             template has panels, in time order, captions and title from the template. The
+//             template's page size.
+//   segments  Figure 8: the clip cut at turns and stops of its path (segmentation.h), each
+//             part's own key poses as a strobe in its own panel and view, the part's path drawn
+//             in front of the figures with its number at the start and the next one's at the
+//             end, and a last panel with the whole path from above, numbered the same way.
+//             1600 x 900.
+// Direction cues (trajectory, arrow; cues.h) are drawn in every style that asks for them; the
+// segments always draw theirs.
 //
 // Errors: InputError from any reader or stage (bad files, impossible requests).
 #pragma once
@@ -27,6 +49,8 @@
 
 #include "aspects/aspects.h"
 #include "illustrate/composition.h"
+#include "illustrate/page.h"
+#include "illustrate/segmentation.h"
 #include "illustrate/strobe.h"
 #include "motion/clip.h"
 #include "pipeline/key_poses.h"
@@ -41,16 +65,30 @@ struct ExpandedLayoutReport {
   double overlap_before = 0.0, overlap_after = 0.0;  // overlap.total of the pictures, before and after
 };
 
+// One rendered panel of the page.
+struct PanelResult {
+  PageRect rect;          // its place on the page (the whole page for one-picture styles)
+  StrobeScene scene;      // what it shows, by rank
+  StrobeReport report;    // measured in its own pixels
+};
+
 struct RenderJobResult {
   Clip clip;
-  KeyPoseResult key_poses;              // every candidate (strobe: K + extra_poses)
-  std::vector<PoseDecision> decisions;  // strobe: one per candidate; otherwise empty
+  SceneSpec scene;                      // as rendered: the style's size filled in
+  KeyPoseResult key_poses;              // every candidate (strobe: K + extra_poses); segments: none
+  std::vector<PoseDecision> decisions;  // strobe and thumbnail: one per candidate; otherwise empty
   std::optional<ExpandedLayoutReport> layout;  // expanded only
+  std::vector<ClipSegment> segments;    // segments only, one per segment panel
   std::unique_ptr<Rig> rig;
-  StrobeScene strobe;
-  Frame frame;
-  StrobeReport report;
+  std::vector<PanelResult> panels;
+  Page page;            // what is written: the panels' frames, borders, captions, cues
+  StrobeReport report;  // the page: every shown pose with its panel, and bbox and ellipse in page
+                        // pixels; total_overlap and pairs summed over the panels
+  RenderStats stats;    // summed over every render, probes included
 };
+
+// The picture size of a scene: its own if it gives one, else its style's default.
+std::pair<int, int> style_size(const SceneSpec& scene, int poses);
 
 // The key-pose options a scene asks for (the aspects come from the caller: they are analysis
 // settings, not scene settings).

@@ -22,7 +22,9 @@ float lowest(const TriangleMesh& mesh) {
   return y;
 }
 
-float floor_height(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes) {
+}  // namespace
+
+float strobe_floor_height(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes) {
   const std::vector<Eigen::Vector3d> joints = joint_positions(clip.skeleton, clip.motion);
   const int j = clip.skeleton.joint_count();
   double clip_low = std::numeric_limits<double>::infinity(), key_low = clip_low;
@@ -34,6 +36,8 @@ float floor_height(const Clip& clip, const std::vector<KeyPose>& poses, const st
   }
   return static_cast<float>(clip_low - (key_low - static_cast<double>(mesh_low)));
 }
+
+namespace {
 
 // From the camera: azimuth 0 = from behind the camera, negative = from its left; elevation up.
 Eigen::Vector3f light_direction(const Camera& camera, const LightSpec& light) {
@@ -51,15 +55,11 @@ Eigen::Vector3f linear(const Eigen::Vector3f& srgb) {
   return {srgb_to_linear(srgb.x()), srgb_to_linear(srgb.y()), srgb_to_linear(srgb.z())};
 }
 
-Camera place_camera(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes,
-                    const SceneSpec& scene) {
+}  // namespace
+
+FramingRequest strobe_framing(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes,
+                              const SceneSpec& scene) {
   const CameraSpec& c = scene.camera;
-  const Eigen::Vector3f up = c.up.cast<float>();
-  if (c.eye) {
-    const Eigen::Vector3f eye = c.eye->cast<float>(), target = c.target->cast<float>();
-    if (c.orthographic) return orthographic_camera(eye, target, up, static_cast<float>(*c.view_height));
-    return perspective_camera(eye, target, up, static_cast<float>(c.fov));
-  }
   FramingRequest request;
   for (const TriangleMesh& m : meshes) request.points.insert(request.points.end(), m.positions.begin(), m.positions.end());
   int first = poses.front().frame, last = first;
@@ -71,21 +71,28 @@ Camera place_camera(const Clip& clip, const std::vector<KeyPose>& poses, const s
   }
   facing.y() = 0.0;
   if (facing.norm() > 1e-9) request.facing = facing.normalized().cast<float>();
-  request.up = up;
+  request.up = c.up.cast<float>();
   request.elevation = static_cast<float>(c.elevation);
   request.margin = static_cast<float>(c.margin);
   request.aspect = static_cast<float>(scene.image.width) / static_cast<float>(scene.image.height);
   request.projection = c.orthographic ? Camera::Projection::kOrthographic : Camera::Projection::kPerspective;
   request.vertical_fov = static_cast<float>(c.fov);
-  return frame_motion(request).camera;
+  return request;
 }
 
-}  // namespace
+std::optional<Camera> fixed_camera(const CameraSpec& c) {
+  if (!c.eye) return std::nullopt;
+  const Eigen::Vector3f eye = c.eye->cast<float>(), target = c.target->cast<float>(), up = c.up.cast<float>();
+  if (c.orthographic) return orthographic_camera(eye, target, up, static_cast<float>(*c.view_height));
+  return perspective_camera(eye, target, up, static_cast<float>(c.fov));
+}
 
 StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
-                         const MaterialLibrary& materials, std::vector<TriangleMesh> props,
-                         const std::vector<Eigen::Vector3f>& shifts) {
+                         const MaterialLibrary& materials, StrobeSetup setup) {
+  std::vector<TriangleMesh>& props = setup.props;
+  const std::vector<Eigen::Vector3f>& shifts = setup.shifts;
   SYNOPSIS_CHECK(shifts.empty() || shifts.size() == poses.size());
+  SYNOPSIS_CHECK(setup.opaque.empty() || setup.opaque.size() == poses.size());
   if (poses.empty()) throw InputError("strobe: no key poses to draw");
   if (poses.size() + props.size() > static_cast<size_t>(kMaxInstances))
     throw InputError("strobe: " + std::to_string(poses.size()) + " poses and " + std::to_string(props.size()) +
@@ -102,9 +109,12 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
   s.meshes = pose_frames(rig, clip.skeleton, clip.motion, frames);
   for (size_t i = 0; i < shifts.size(); ++i)
     for (Eigen::Vector3f& v : s.meshes[i].positions) v += shifts[i];
-  const float floor_y = floor_height(clip, poses, s.meshes);
+  s.shifts = shifts;
+  const float floor_y = setup.floor_height ? *setup.floor_height : strobe_floor_height(clip, poses, s.meshes);
   for (TriangleMesh& prop : props) s.meshes.push_back(std::move(prop));
-  s.camera = place_camera(clip, poses, s.meshes, scene);
+  if (setup.camera) s.camera = *setup.camera;
+  else if (const std::optional<Camera> fixed = fixed_camera(scene.camera)) s.camera = *fixed;
+  else s.camera = frame_motion(strobe_framing(clip, poses, s.meshes, scene)).camera;
 
   World& w = s.world;
   for (size_t i = 0; i < s.meshes.size(); ++i) {
@@ -113,7 +123,7 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
     if (i < poses.size()) {
       const RankLook look = materials.look(poses[i].rank);
       instance.material = {look.material, look.colour, std::max(0.02f, look.roughness), look.rim, look.outline};
-      instance.opacity = std::max(look.opacity, 1e-3f);
+      instance.opacity = !setup.opaque.empty() && setup.opaque[i] ? 1.0f : std::max(look.opacity, 1e-3f);
       instance.desaturation = look.desaturation;
       instance.id = poses[i].frame;
       instance.rank = poses[i].rank;
@@ -149,6 +159,15 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
   return s;
 }
 
+RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
+                             const MaterialLibrary& materials, StrobeSetup setup) {
+  RenderedStrobe r;
+  r.scene = build_strobe(clip, poses, rig, scene, materials, std::move(setup));
+  r.frame = render(r.scene.world, r.scene.camera, r.scene.options);
+  r.report = measure_strobe(r.scene, r.frame);
+  return r;
+}
+
 std::vector<std::uint64_t> pose_masks(const Frame& frame, int poses) {
   SYNOPSIS_CHECK(poses >= 0 && poses <= kMaxInstances);
   const std::uint64_t keep = poses >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << poses) - 1;
@@ -159,14 +178,16 @@ std::vector<std::uint64_t> pose_masks(const Frame& frame, int poses) {
 
 StrobeReport measure_strobe(const StrobeScene& scene, const Frame& frame) {
   const int k = static_cast<int>(scene.poses.size());
-  const OverlapReport overlap = measure_overlap(pose_masks(frame, k), frame.width, frame.height, k);
+  const std::vector<std::uint64_t> overlap_masks = pose_masks(frame, k);
+  const OverlapReport overlap = measure_overlap(overlap_masks, frame.width, frame.height, k);
   StrobeReport r;
   r.width = frame.width;
   r.height = frame.height;
   for (int i = 0; i < k; ++i) {
     const KeyPose& p = scene.poses[static_cast<size_t>(i)];
     const Silhouette& s = overlap.silhouettes[static_cast<size_t>(i)];
-    r.poses.push_back({p.rank, p.frame, p.time, scene.world.instances[static_cast<size_t>(i)].opacity, s.bbox, s.coverage});
+    const std::optional<PoseEllipse> e = ellipse_of(overlap_masks, frame.width, frame.height, i);
+    r.poses.push_back({0, p.rank, p.frame, p.time, scene.world.instances[static_cast<size_t>(i)].opacity, s.bbox, s.coverage, e});
   }
   r.total_overlap = overlap.total;
   for (const PairOverlap& o : overlap.pairs)

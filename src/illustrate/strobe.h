@@ -15,8 +15,8 @@
 //            frame), start on the left, every vertex of every pose and prop inside the margin.
 //            A clip that barely travels is seen from the side of its mean facing direction.
 //   lights   key and fill at azimuth / elevation relative to the camera (scene_file.h).
-// Reporting (measure_strobe): per pose its bbox and coverage, and the overlaps, from the
-// Frame's instance mask (overlap.h), by rank.
+// Reporting (measure_strobe): per pose its bbox, coverage and ellipse, and the overlaps, from the
+// Frame's instance mask (overlap.h), by rank; in the frame's own pixels (panel 0).
 //
 // Errors: InputError for key poses outside the clip, or more than 64 poses and props together.
 #pragma once
@@ -25,9 +25,11 @@
 #include <optional>
 #include <vector>
 
+#include "illustrate/expanded_layout.h"
 #include "illustrate/overlap.h"
 #include "motion/clip.h"
 #include "pipeline/key_poses.h"
+#include "render/framing.h"
 #include "render/renderer.h"
 #include "rig/skinning.h"
 #include "scene/material_file.h"
@@ -45,24 +47,45 @@ struct StrobeScene {
 
   std::vector<KeyPose> poses;        // by rank
   std::vector<TriangleMesh> meshes;  // poses, then props; World instances point into it
+  std::vector<Eigen::Vector3f> shifts;  // StrobeSetup::shifts: empty, or how far each pose moved
   World world;
   Camera camera;
   RenderOptions options;
 };
 
-// `props` are meshes in clip units, already placed. `shifts` (empty, or one per pose) moves each
-// posed mesh in the world before the floor and the camera are placed: the expanded layout.
+// What a picture adds to the scene's rules. The multi-panel styles give every panel the same
+// floor and cameras that share one view (panel_camera.h); the expanded layout shifts the poses.
+struct StrobeSetup {
+  std::vector<TriangleMesh> props;      // meshes in clip units, already placed
+  std::vector<Eigen::Vector3f> shifts;  // empty, or one per pose: moves each posed mesh in the
+                                        // world before the floor and the camera are placed
+  std::optional<Camera> camera;         // instead of the scene's camera rule
+  std::optional<float> floor_height;    // instead of the floor rule
+  std::vector<bool> opaque;             // empty, or one per pose: full opacity whatever the rank's
+                                        // material says (the strobe's poses in free space)
+};
+
 StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
-                         const MaterialLibrary& materials, std::vector<TriangleMesh> props = {},
-                         const std::vector<Eigen::Vector3f>& shifts = {});
+                         const MaterialLibrary& materials, StrobeSetup setup = {});
+
+// The pieces of the rules above, for pictures made of several panels.
+float strobe_floor_height(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes);
+// The scene's fixed camera, if it gives eye and target.
+std::optional<Camera> fixed_camera(const CameraSpec& camera);
+// The automatic camera's request for `poses` posed as `meshes` (every vertex framed; the root's
+// path over the shown span; the scene's camera settings and image aspect).
+FramingRequest strobe_framing(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes,
+                              const SceneSpec& scene);
 
 struct PoseReport {
+  int panel = 0;  // which panel of the page it is in (0 for one-picture styles)
   int rank = 0;
   int frame = 0;
   double time = 0.0;
   float opacity = 1.0f;
   std::optional<std::array<int, 4>> bbox;  // pixels [x0, y0, x1, y1); none if not in the picture
   double coverage = 0.0;
+  std::optional<PoseEllipse> ellipse;  // its silhouette's area of interest (expanded_layout.h)
 };
 
 struct RankOverlap {
@@ -78,6 +101,15 @@ struct StrobeReport {
 };
 
 StrobeReport measure_strobe(const StrobeScene& scene, const Frame& frame);
+
+// build_strobe, render and measure_strobe in one go: one picture, or one panel of a page.
+struct RenderedStrobe {
+  StrobeScene scene;
+  Frame frame;
+  StrobeReport report;
+};
+RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
+                             const MaterialLibrary& materials, StrobeSetup setup = {});
 
 // The frame's instance mask with only the poses' bits (instances 0..poses-1; props dropped).
 std::vector<std::uint64_t> pose_masks(const Frame& frame, int poses);

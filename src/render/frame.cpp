@@ -12,4 +12,18 @@ std::vector<float> flatten(const Frame& frame, const Eigen::Vector3f& background
   return rgb;
 }
 
+RenderStats& RenderStats::operator+=(const RenderStats& other) {
+  camera_rays += other.camera_rays;
+  continuation_rays += other.continuation_rays;
+  shadow_rays += other.shadow_rays;
+  ambient_rays += other.ambient_rays;
+  probe_rays += other.probe_rays;
+  culled_queries += other.culled_queries;
+  build_seconds += other.build_seconds;
+  shade_seconds += other.shade_seconds;
+  outline_seconds += other.outline_seconds;
+  total_seconds += other.total_seconds;
+  return *this;
+}
+
 }  // namespace synopsis

@@ -43,6 +43,7 @@ struct RenderStats {
   double total_seconds = 0.0;
 
   std::int64_t rays() const { return camera_rays + continuation_rays + shadow_rays + ambient_rays + probe_rays; }
+  RenderStats& operator+=(const RenderStats& other);  // several renders of one picture (panels, probes)
 };
 
 struct Frame {

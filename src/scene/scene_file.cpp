@@ -1,5 +1,6 @@
 #include "scene/scene_file.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "motion/text_scanner.h"
@@ -103,17 +104,31 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   }
 
   const JsonObject style = root.object("style");
-  s.style = style.choice("name", s.style, {"strobe", "plain", "expanded"});
+  s.style = style.choice("name", s.style, {"strobe", "plain", "expanded", "strip", "rows", "panels", "thumbnail", "segments"});
   s.opaque_overlap = style.number("opaque_overlap", s.opaque_overlap, 0.0, 1.0);
   s.hide_limit = style.number("hide_limit", s.hide_limit, 0.0, 1.0);
   s.extra_poses = style.integer("extra_poses", s.extra_poses, 0, 32);
   s.materials = relative_to(file, style.string("materials", ""));
   s.outline = style.boolean("outline", true);
+  s.trajectory = style.boolean("trajectory", false);
+  s.arrow = style.boolean("arrow", false);
+  if (style.has("rows")) {
+    s.rows = style.integers("rows", 1, 64);
+    if (s.rows.empty() || !std::is_sorted(s.rows.begin(), s.rows.end()) ||
+        std::adjacent_find(s.rows.begin(), s.rows.end()) != s.rows.end())
+      style.fail("rows", "poses per row, growing from row to row (e.g. [3, 5, 7])");
+  }
+  s.thumbnail_poses = style.integer("thumbnail_poses", s.thumbnail_poses, 1, 16);
+  const std::string layout = style.string("layout", s.layout);
+  s.layout = layout.find('/') == std::string::npos && !layout.ends_with(".json") ? layout : relative_to(file, layout);
+  s.max_segments = style.integer("max_segments", s.max_segments, 1, 16);
+  s.segment_poses = style.integer("segment_poses", s.segment_poses, 1, 16);
   style.reject_unknown_keys();
 
   const JsonObject image = root.object("image");
   s.image.width = image.integer("width", s.image.width, 8, 16384);
   s.image.height = image.integer("height", s.image.height, 8, 16384);
+  s.image.sized = image.has("width") || image.has("height");
   s.image.spp = image.integer("spp", s.image.spp, 1, 4096);
   s.image.seed = image.integer("seed", s.image.seed, 0, 1 << 30);
   s.image.alpha = image.boolean("alpha", false);

@@ -32,8 +32,15 @@
 //                                          (illustrate/composition.h); plain: all K as they come;
 //                                          expanded: moved apart (illustrate/expanded_layout.h)
 //               "opaque_overlap": 0.1, "hide_limit": 0.5, "extra_poses": 4,   strobe's rules
-//               "materials": null, "outline": true},   materials: a materials file (default built in)
+//               "materials": null, "outline": true,    materials: a materials file (default built in)
+//               "trajectory": false, "arrow": false,   direction cues (illustrate/cues.h)
+//               "thumbnail_poses": 3,                  thumbnail: rank 1 and this many - 1 ghosts
+//               "rows": [3, 5, 7],                     rows: the hierarchy, poses per row
+//               "layout": "grid-2x2",                  panels: a layout/ name or a layout file
+//               "max_segments": 4, "segment_poses": 4},   segments: views and poses per view
 //     "image": {"width": 1280, "height": 720, "spp": 16, "seed": 1, "alpha": false},
+//                                         width x height is the whole picture; left out, each
+//                                         style picks its own (render_job.h)
 //     "output": null, "report": null      where `synopsis render SCENE` writes without -o/--report
 //   }
 // Colours are sRGB, "#RRGGBB" or [r, g, b] in [0, 1].
@@ -103,6 +110,7 @@ struct ImageSpecification {
   int width = 1280, height = 720, spp = 16;
   int seed = 1;
   bool alpha = false;
+  bool sized = false;  // width or height given: the picture's size; otherwise the style's default
 };
 
 struct SceneSpec {
@@ -116,12 +124,17 @@ struct SceneSpec {
   FloorSpec floor;
   Eigen::Vector3f background = Eigen::Vector3f::Ones();  // sRGB
   std::vector<PropSpec> props;
-  std::string style = "strobe";  // strobe | plain | expanded
+  std::string style = "strobe";  // strobe | plain | expanded | strip | rows | panels | thumbnail | segments
   double opaque_overlap = 0.1;    // strobe: composition.h
   double hide_limit = 0.5;
   int extra_poses = 4;
   std::string materials;  // empty = built in
   bool outline = true;
+  bool trajectory = false, arrow = false;
+  int thumbnail_poses = 3;
+  std::vector<int> rows{3, 5, 7};
+  std::string layout = "grid-2x2";  // a name in layout/, or a path
+  int max_segments = 4, segment_poses = 4;
   ImageSpecification image;
   std::string output, report;
 };

@@ -100,7 +100,7 @@ TEST(SceneFile, BadScenesNameTheFieldAndWhatWasExpected) {
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "selection": {"method": "best"}})"),
             "scenes/s.json: /selection/method: expected one of rmds|mds|classical|pca|raw|uniform|simplify|kmedoids, found \"best\"");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"name": "comic"}})"),
-            "scenes/s.json: /style/name: expected one of strobe|plain|expanded, found \"comic\"");
+            "scenes/s.json: /style/name: expected one of strobe|plain|expanded|strip|rows|panels|thumbnail|segments, found \"comic\"");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "rig": {"kind": "obj"}})"),
             "scenes/s.json: /rig/mesh: expected the character's OBJ file (a path) for \"kind\": \"obj\"");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "rig": {"kind": "obj", "mesh": "b.obj"}})"),

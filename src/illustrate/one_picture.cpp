@@ -1,0 +1,159 @@
+#include "illustrate/styles.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "illustrate/cues.h"
+#include "illustrate/expanded_layout.h"
+#include "render/renderer.h"
+
+namespace synopsis {
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// The silhouettes of every candidate from one cheap pass. The pass has a fixed width, so what is
+// decided from it does not depend on the size of the final picture.
+constexpr int kProbeWidth = 320;
+
+struct Probe {
+  StrobeScene scene;
+  Frame frame;
+  std::vector<std::uint64_t> masks;  // the poses' bits only
+};
+
+Probe probe_pass(const StyleInputs& in, const Clip& clip, const std::vector<KeyPose>& poses, const SceneSpec& scene) {
+  SceneSpec probe = scene;
+  probe.image.width = kProbeWidth;
+  probe.image.height = std::max(8, static_cast<int>(std::lround(static_cast<double>(scene.image.height) * probe.image.width /
+                                                                scene.image.width)));
+  probe.image.spp = 1;
+  probe.outline = false;
+  Probe p;
+  StrobeSetup setup;
+  setup.props = in.props;
+  p.scene = build_strobe(clip, poses, in.rig, probe, in.materials, std::move(setup));
+  p.frame = render(p.scene.world, p.scene.camera, p.scene.options);
+  p.masks = pose_masks(p.frame, static_cast<int>(poses.size()));
+  return p;
+}
+
+std::vector<PoseDecision> compose(const Probe& p, int candidates, int requested, const SceneSpec& scene) {
+  CompositionOptions c;
+  c.opaque_overlap = scene.opaque_overlap;
+  c.hide_limit = scene.hide_limit;
+  c.extra_poses = scene.extra_poses;
+  return compose_strobe(p.masks, p.frame.width, p.frame.height, candidates, requested, c);
+}
+
+// Where the expanded layout moves each pose, in the world, and the annealer's energies.
+std::vector<Eigen::Vector3f> expand(const Probe& p, const std::vector<KeyPose>& poses, ExpandedLayoutReport* report) {
+  std::vector<size_t> by_time(poses.size());
+  for (size_t i = 0; i < by_time.size(); ++i) by_time[i] = i;
+  std::stable_sort(by_time.begin(), by_time.end(), [&](size_t a, size_t b) { return poses[a].frame < poses[b].frame; });
+  std::vector<PoseEllipse> ellipses;
+  std::vector<size_t> placed;  // rank index of each ellipse, in time order
+  for (size_t i : by_time)
+    if (auto e = ellipse_of(p.masks, p.frame.width, p.frame.height, static_cast<int>(i))) {
+      ellipses.push_back(*e);
+      placed.push_back(i);
+    }
+  std::vector<Eigen::Vector3f> shifts(poses.size(), Eigen::Vector3f::Zero());
+  report->overlap_before = measure_overlap(p.masks, p.frame.width, p.frame.height, static_cast<int>(poses.size())).total;
+  if (ellipses.size() < 2) return shifts;
+  LayoutOptions options;
+  options.horizontal_only = true;
+  const LayoutResult layout = expand_layout(ellipses, options);
+  report->energy_before = layout.energy_before;
+  report->energy_after = layout.energy_after;
+  const Camera& camera = p.scene.camera;
+  const Eigen::Vector3f right = camera.right().normalized();
+  for (size_t k = 0; k < placed.size(); ++k) {
+    const TriangleMesh& mesh = p.scene.meshes[placed[k]];
+    Eigen::Vector3f centre = Eigen::Vector3f::Zero();
+    for (const Eigen::Vector3f& v : mesh.positions) centre += v;
+    centre /= static_cast<float>(mesh.positions.size());
+    const float depth = project(camera, centre, p.frame.width, p.frame.height).depth;
+    const float pixel = camera.projection == Camera::Projection::kOrthographic
+                            ? camera.view_height / static_cast<float>(p.frame.height)
+                            : 2.0f * depth * std::tan(camera.vertical_fov * 0.5f * static_cast<float>(kPi / 180.0)) /
+                                  static_cast<float>(p.frame.height);
+    shifts[placed[k]] = right * static_cast<float>(layout.offsets[k].x()) * pixel;
+  }
+  return shifts;
+}
+
+}  // namespace
+
+OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const SceneSpec& scene) {
+  OnePicture out;
+  KeyPoseOptions options = key_pose_options(scene, in.aspects);
+  const bool thumbnail = scene.style == "thumbnail";
+  if (thumbnail) options.selection.poses = scene.thumbnail_poses;
+  const int requested = options.selection.poses;
+  const bool strobe = scene.style == "strobe";
+  if (strobe) {  // the extra candidates, as many as the clip and the picture allow
+    const int frames = static_cast<int>(analysis_file_frames(clip.skeleton, clip.motion, in.aspects).size());
+    const int room = std::min(frames, kMaxInstances - static_cast<int>(in.props.size())) - requested;
+    options.selection.poses += std::clamp(room, 0, scene.extra_poses);
+  }
+  out.key_poses = find_key_poses(clip, options);
+  const std::vector<KeyPose>& candidates = out.key_poses.poses;
+  std::vector<KeyPose> shown = candidates;
+  StrobeSetup setup;
+  setup.props = in.props;
+  if (strobe || thumbnail) {
+    const Probe p = probe_pass(in, clip, candidates, scene);
+    out.stats += p.frame.stats;
+    out.decisions = compose(p, static_cast<int>(candidates.size()), requested, scene);
+    shown.clear();
+    for (PoseDecision& d : out.decisions) {
+      // A thumbnail keeps only rank 1 opaque: the rest are its low-contrast ghosts (Figure 13).
+      if (thumbnail && d.candidate > 0 && d.state == PoseState::kOpaque) d.state = PoseState::kGhost;
+      if (d.state == PoseState::kLeftOut) continue;
+      shown.push_back(candidates[static_cast<size_t>(d.candidate)]);
+      setup.opaque.push_back(d.state == PoseState::kOpaque);
+    }
+  }
+  if (scene.style == "expanded") {
+    ExpandedLayoutReport layout;
+    const Probe p = probe_pass(in, clip, candidates, scene);
+    out.stats += p.frame.stats;
+    setup.shifts = expand(p, candidates, &layout);
+    out.layout = layout;
+  }
+  RenderedStrobe picture = render_strobe(clip, shown, in.rig, scene, in.materials, std::move(setup));
+  out.stats += picture.frame.stats;
+  if (out.layout) out.layout->overlap_after = picture.report.total_overlap;
+  out.panel.rect = {0, 0, picture.frame.width, picture.frame.height};
+  out.panel.scene = std::move(picture.scene);
+  out.panel.report = std::move(picture.report);
+  out.frame = std::move(picture.frame);
+  return out;
+}
+
+std::vector<PageMark> pose_cues(const Clip& clip, const PanelResult& panel, const SceneSpec& scene) {
+  const StrobeScene& s = panel.scene;
+  const std::span<const TriangleMesh> meshes(s.meshes.data(), s.poses.size());
+  const float floor = s.world.floor.height;
+  std::vector<size_t> by_time(s.poses.size());
+  for (size_t i = 0; i < by_time.size(); ++i) by_time[i] = i;
+  std::stable_sort(by_time.begin(), by_time.end(), [&](size_t a, size_t b) { return s.poses[a].frame < s.poses[b].frame; });
+  PathStyle style;
+  style.line = scene.trajectory;
+  style.arrow = scene.arrow;
+  const int first = s.poses[by_time.front()].frame;
+  const std::vector<Eigen::Vector3f> span = floor_path(clip, first, s.poses[by_time.back()].frame, floor);
+  for (size_t i : by_time) {
+    Eigen::Vector3f root = span[static_cast<size_t>(s.poses[i].frame - first)];
+    if (!s.shifts.empty()) root += s.shifts[i];
+    style.dots.push_back(root);
+  }
+  // Moved poses (the expanded layout) no longer stand on the clip's path: the cue then runs
+  // through where they stand, in time order.
+  const std::vector<Eigen::Vector3f> path = s.shifts.empty() ? span : style.dots;
+  return path_marks(path, track_lead(s.camera, meshes), s.camera, panel.rect, style);
+}
+
+}  // namespace synopsis

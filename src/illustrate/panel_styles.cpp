@@ -1,0 +1,151 @@
+// strip, rows and panels: one pose a panel, every panel the same view and scale (panel_camera.h).
+#include <algorithm>
+#include <map>
+
+#include "illustrate/cues.h"
+#include "illustrate/page_text.h"
+#include "illustrate/panel_camera.h"
+#include "illustrate/styles.h"
+#include "scene/layout_file.h"
+#include "util/error.h"
+
+namespace synopsis {
+
+namespace {
+
+// What the style puts where: the template, and for each of its panels the pose it shows (an
+// index into the poses in time order), or -1 for a panel left empty.
+struct PanelPlan {
+  PageTemplate layout;
+  int poses = 0;
+  std::vector<int> pose_of_panel;
+};
+
+PanelPlan plan(const SceneSpec& spec, const std::vector<KeyPose>* by_rank) {
+  PanelPlan p;
+  if (spec.style == "panels") {
+    p.layout = read_layout_file(find_layout(spec.layout, SYNOPSIS_LAYOUT_DIR));
+    p.poses = static_cast<int>(p.layout.panels.size());
+  } else if (spec.style == "strip") {
+    p.poses = spec.selection.poses;
+    p.layout = grid_template(1, p.poses);
+    p.layout.caption.text = "#{rank} \u00b7 {time} s";
+  } else {
+    p.poses = spec.rows.back();
+    p.layout = grid_template(static_cast<int>(spec.rows.size()), p.poses);
+    p.layout.caption.text = "#{rank}";
+  }
+  if (spec.style != "panels") p.layout.page.margin = kPageMargin;
+  if (!by_rank) return p;
+  // Poses in time order; for rows, row r shows those ranked within its count, each in its column.
+  std::vector<int> rank_in_time(static_cast<size_t>(p.poses));
+  std::vector<int> order(static_cast<size_t>(p.poses));
+  for (int i = 0; i < p.poses; ++i) order[static_cast<size_t>(i)] = i;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return (*by_rank)[static_cast<size_t>(a)].frame < (*by_rank)[static_cast<size_t>(b)].frame; });
+  for (int t = 0; t < p.poses; ++t) rank_in_time[static_cast<size_t>(t)] = (*by_rank)[static_cast<size_t>(order[static_cast<size_t>(t)])].rank;
+  if (spec.style != "rows") {
+    for (int t = 0; t < p.poses; ++t) p.pose_of_panel.push_back(t);
+    return p;
+  }
+  for (const int count : spec.rows)
+    for (int t = 0; t < p.poses; ++t) p.pose_of_panel.push_back(rank_in_time[static_cast<size_t>(t)] <= count ? t : -1);
+  return p;
+}
+
+PageRect page_rect(const PixelRect& r) { return {r.x, r.y, r.width, r.height}; }
+
+}  // namespace
+
+void render_pose_panels(const StyleInputs& in, RenderJobResult* r) {
+  SceneSpec& spec = r->scene;
+  PanelPlan sizing = plan(spec, nullptr);
+  const bool generated = spec.style != "panels";
+  SceneSpec unsized = spec;
+  unsized.image.sized = false;
+  const auto [width, height] = generated ? style_size(unsized, sizing.poses)
+                                         : std::pair{sizing.layout.page.width, sizing.layout.page.height};
+  if (!spec.image.sized) spec.image.width = width, spec.image.height = height;
+  // A page drawn at another size than its own keeps its proportions: margins, gutters, fonts
+  // and borders scale with it.
+  const double factor = std::min(static_cast<double>(spec.image.width) / width, static_cast<double>(spec.image.height) / height);
+  sizing.layout = scaled_template(sizing.layout, std::clamp(factor, 0.3, 4.0));
+  PagePlacement placement = place_page(sizing.layout, spec.image.width, spec.image.height);
+  if (generated) {  // rounding each edge can leave a panel a pixel narrower: one size for all
+    int w = placement.panels.front().image.width, h = placement.panels.front().image.height;
+    for (const PanelPlace& place : placement.panels) w = std::min(w, place.image.width), h = std::min(h, place.image.height);
+    for (PanelPlace& place : placement.panels) place.image.width = w, place.image.height = h;
+  }
+
+  KeyPoseOptions options = key_pose_options(spec, in.aspects);
+  options.selection.poses = sizing.poses;
+  r->key_poses = find_key_poses(r->clip, options);
+  PanelPlan p = plan(spec, &r->key_poses.poses);
+  p.layout = sizing.layout;
+  std::vector<KeyPose> by_time = r->key_poses.poses;
+  std::stable_sort(by_time.begin(), by_time.end(), [](const KeyPose& a, const KeyPose& b) { return a.frame < b.frame; });
+  std::vector<int> frames;
+  for (const KeyPose& k : by_time) frames.push_back(k.frame);
+  const std::vector<TriangleMesh> meshes = pose_frames(in.rig, r->clip.skeleton, r->clip.motion, frames);
+  const float floor = strobe_floor_height(r->clip, by_time, meshes);
+  const std::vector<Eigen::Vector3f> path = floor_path(r->clip, frames.front(), frames.back(), floor);
+
+  r->page.width = spec.image.width;
+  r->page.height = spec.image.height;
+  r->page.background = p.layout.page.background;
+  r->page.alpha = spec.image.alpha;
+  add_title(p.layout, placement, r->clip.path, spec.style, &r->page);
+  std::map<std::pair<int, int>, std::vector<Camera>> cameras;  // by panel size
+  std::map<std::tuple<int, int, int>, size_t> rendered;        // (pose, width, height) -> panel
+  for (size_t k = 0; k < placement.panels.size(); ++k) {
+    const int t = p.pose_of_panel[k];
+    if (t < 0) continue;
+    const PanelPlace& place = placement.panels[k];
+    const PageRect rect = page_rect(place.image);
+    std::vector<Camera>& shot = cameras[{rect.width, rect.height}];
+    if (shot.empty())
+      shot = panel_cameras(r->clip, by_time, meshes, spec, static_cast<float>(rect.width) / static_cast<float>(rect.height));
+    PanelResult panel;
+    panel.rect = rect;
+    Frame frame;
+    const auto key = std::make_tuple(t, rect.width, rect.height);
+    if (auto done = rendered.find(key); done != rendered.end()) {  // rows show a pose once a row
+      const PanelResult& same = r->panels[done->second];
+      panel.report = same.report;
+      panel.scene.poses = same.scene.poses;
+      panel.scene.camera = same.scene.camera;
+      frame = r->page.panels[done->second].frame;
+    } else {
+      SceneSpec one = spec;
+      one.image.width = rect.width;
+      one.image.height = rect.height;
+      StrobeSetup setup;
+  setup.props = in.props;
+      setup.camera = shot[static_cast<size_t>(t)];
+      setup.floor_height = floor;
+      setup.opaque = {true};
+      RenderedStrobe picture = render_strobe(r->clip, {by_time[static_cast<size_t>(t)]}, in.rig, one, in.materials, std::move(setup));
+      r->stats += picture.frame.stats;
+      rendered[key] = r->panels.size();
+      panel.scene = std::move(picture.scene);
+      panel.report = std::move(picture.report);
+      frame = std::move(picture.frame);
+    }
+    PagePanel page_panel{rect, std::move(frame), p.layout.border.width, p.layout.border.colour};
+    r->page.panels.push_back(std::move(page_panel));
+    if (spec.trajectory || spec.arrow) {
+      PathStyle style;
+      style.line = true;
+      style.arrow = spec.arrow;
+      style.dots = {path[static_cast<size_t>(frames[static_cast<size_t>(t)] - frames.front())]};
+      const std::vector<PageMark> cues = path_marks(path, track_lead(shot[static_cast<size_t>(t)], meshes), shot[static_cast<size_t>(t)], rect, style);
+      r->page.marks.insert(r->page.marks.end(), cues.begin(), cues.end());
+    }
+    const KeyPose& pose = by_time[static_cast<size_t>(t)];
+    add_caption(place, {r->clip.path, pose.frame, pose.time, pose.rank, static_cast<int>(k) + 1,
+                        static_cast<int>(placement.panels.size()), spec.style},
+                p.layout.caption, &r->page);
+    r->panels.push_back(std::move(panel));
+  }
+}
+
+}  // namespace synopsis

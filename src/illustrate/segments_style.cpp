@@ -1,0 +1,133 @@
+// segments: a long clip with a winding path as several views (Figure 8), related by numbered
+// markers and a map of the whole path.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "illustrate/cues.h"
+#include "illustrate/page_text.h"
+#include "illustrate/styles.h"
+#include "scene/layout_file.h"
+
+namespace synopsis {
+
+namespace {
+
+std::string seconds(double t) {
+  char s[32];
+  std::snprintf(s, sizeof s, "%.1f", t);
+  return s;
+}
+
+// The panels: one per segment and the map, in a grid as near square as three columns allow.
+PageTemplate segments_layout(int segments) {
+  const int panels = segments + 1;
+  const int columns = panels <= 3 ? panels : (panels + 1) / 2;
+  const int rows = (panels + columns - 1) / columns;
+  PageTemplate layout = grid_template(rows, columns);
+  layout.panels.resize(static_cast<size_t>(panels));
+  layout.page.margin = kPageMargin;
+  return layout;
+}
+
+// Frame ids and report frames of a view rendered from its part of the clip, back in the file's
+// frames.
+void to_file_frames(int first, double frame_time, PanelResult* panel, Frame* frame) {
+  for (KeyPose& p : panel->scene.poses) p.frame += first, p.time = p.frame * frame_time;
+  for (PoseReport& p : panel->report.poses) p.frame += first, p.time = p.frame * frame_time;
+  for (int& id : frame->id)
+    if (id >= 0) id += first;
+}
+
+}  // namespace
+
+void render_segments(const StyleInputs& in, RenderJobResult* r) {
+  SceneSpec& spec = r->scene;
+  SegmentationOptions options;
+  options.max_segments = spec.max_segments;
+  r->segments = segment_clip(r->clip, options);
+  const int count = static_cast<int>(r->segments.size());
+  SceneSpec unsized = spec;
+  unsized.image.sized = false;
+  const auto [width, height] = style_size(unsized, spec.segment_poses);
+  if (!spec.image.sized) spec.image.width = width, spec.image.height = height;
+  const double factor = std::min(static_cast<double>(spec.image.width) / width, static_cast<double>(spec.image.height) / height);
+  PageTemplate layout = scaled_template(segments_layout(count), std::clamp(factor, 0.3, 4.0));
+  const double dt = r->clip.motion.frame_time;
+  for (int s = 0; s < count; ++s) {
+    const ClipSegment& seg = r->segments[static_cast<size_t>(s)];
+    layout.panels[static_cast<size_t>(s)].caption =
+        std::to_string(s + 1) + ": " + seconds(seg.first * dt) + "\u2013" + seconds((seg.last + 1) * dt) + " s";
+  }
+  layout.panels.back().caption = "the path from above";
+  const PagePlacement placement = place_page(layout, spec.image.width, spec.image.height);
+  r->page.width = spec.image.width;
+  r->page.height = spec.image.height;
+  r->page.background = spec.background;
+  r->page.alpha = spec.image.alpha;
+
+  std::vector<Eigen::Vector3f> whole;
+  std::vector<size_t> starts;
+  for (int s = 0; s < count; ++s) {
+    const ClipSegment& seg = r->segments[static_cast<size_t>(s)];
+    const PanelPlace& place = placement.panels[static_cast<size_t>(s)];
+    const PageRect rect{place.image.x, place.image.y, place.image.width, place.image.height};
+    const Clip part = sub_clip(r->clip, seg.first, seg.last);
+    SceneSpec view = spec;
+    view.style = "strobe";
+    view.selection.poses = std::min(spec.segment_poses, part.motion.frame_count);
+    view.selection.priors.clear();
+    for (int f : spec.selection.priors)
+      if (f >= seg.first && f <= seg.last) view.selection.priors.push_back(f - seg.first);
+    view.image.width = rect.width;
+    view.image.height = rect.height;
+    OnePicture one = render_one_picture(in, part, view);
+    r->stats += one.stats;
+    one.panel.rect = rect;
+
+    // The part's path in front of its figures: its number at the start, the next one's at the
+    // end, an arrowhead the way it goes.
+    const StrobeScene& shown = one.panel.scene;
+    const float floor = shown.world.floor.height;
+    const std::vector<Eigen::Vector3f> full = floor_path(part, 0, part.motion.frame_count - 1, floor);
+    starts.push_back(whole.size());
+    whole.insert(whole.end(), full.begin(), full.end());
+    // The view frames its poses, not the whole part: its path runs from the first shown pose to
+    // the last (the map has the rest).
+    int first = part.motion.frame_count, last = 0;
+    for (const KeyPose& p : shown.poses) first = std::min(first, p.frame), last = std::max(last, p.frame);
+    const std::vector<Eigen::Vector3f> path(full.begin() + first, full.begin() + last + 1);
+    PathStyle style;
+    style.colour = segment_colour(s);
+    style.start_label = std::to_string(s + 1);
+    if (s + 1 < count) {
+      style.end_label = std::to_string(s + 2);
+      style.end_colour = segment_colour(s + 1);
+    }
+    for (const KeyPose& p : shown.poses) style.dots.push_back(full[static_cast<size_t>(p.frame)]);
+    const std::vector<PageMark> cues =
+        path_marks(path, track_lead(shown.camera, std::span<const TriangleMesh>(shown.meshes.data(), shown.poses.size())),
+                   shown.camera, rect, style);
+    r->page.marks.insert(r->page.marks.end(), cues.begin(), cues.end());
+
+    to_file_frames(seg.first, dt, &one.panel, &one.frame);
+    r->page.panels.push_back({rect, std::move(one.frame), layout.border.width, layout.border.colour});
+    add_caption(place, {}, layout.caption, &r->page);
+    r->panels.push_back(std::move(one.panel));
+  }
+
+  const PanelPlace& map = placement.panels.back();
+  const PageRect rect{map.image.x, map.image.y, map.image.width, map.image.height};
+  const std::vector<PageMark> marks = overview_marks(whole, starts, rect);
+  r->page.marks.insert(r->page.marks.end(), marks.begin(), marks.end());
+  PageMark frame;
+  frame.kind = PageMark::Kind::kLine;
+  frame.points = {{rect.x, rect.y}, {rect.x + rect.width, rect.y}, {rect.x + rect.width, rect.y + rect.height},
+                  {rect.x, rect.y + rect.height}, {rect.x, rect.y}};
+  frame.width = layout.border.width;
+  frame.colour = layout.border.colour;
+  r->page.marks.push_back(frame);
+  add_caption(map, {}, layout.caption, &r->page);
+}
+
+}  // namespace synopsis

@@ -1,0 +1,48 @@
+// styles.h — the style renderers run_render_job dispatches to (render_job.h describes what each
+// style shows). Internal to the illustrate stage.
+//
+//   render_one_picture  plain, strobe, expanded, thumbnail: one picture of one clip (also each
+//                       view of the segments style, on its part of the clip)   one_picture.cpp
+//   render_pose_panels  strip, rows, panels: one pose a panel                  panel_styles.cpp
+//   render_segments     segments: one strobe a part of the clip, and a map    segments_style.cpp
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "illustrate/render_job.h"
+#include "scene/material_file.h"
+
+namespace synopsis {
+
+// What every style needs besides the clip and the scene.
+struct StyleInputs {
+  const Rig& rig;
+  const MaterialLibrary& materials;
+  const std::vector<TriangleMesh>& props;
+  const AspectOptions& aspects;
+};
+
+// Pages of panels keep this free border around everything, pixels.
+inline constexpr int kPageMargin = 16;
+
+struct OnePicture {
+  KeyPoseResult key_poses;
+  std::vector<PoseDecision> decisions;
+  std::optional<ExpandedLayoutReport> layout;
+  PanelResult panel;  // rect = the whole picture
+  Frame frame;
+  RenderStats stats;  // the picture's and its probe's
+};
+
+// `scene` sized as the picture is to be; its style one of plain, strobe, expanded, thumbnail.
+OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const SceneSpec& scene);
+
+// The direction cues the scene asks for (trajectory, arrow), over one picture's poses.
+std::vector<PageMark> pose_cues(const Clip& clip, const PanelResult& panel, const SceneSpec& scene);
+
+// Fill r->page, r->panels, r->stats (and r->key_poses / r->segments); r->clip and r->scene are set.
+void render_pose_panels(const StyleInputs& in, RenderJobResult* r);
+void render_segments(const StyleInputs& in, RenderJobResult* r);
+
+}  // namespace synopsis
