@@ -281,6 +281,41 @@ TEST(Cli, TheExpandedStyleReportsItsLayout) {
   EXPECT_EQ(j["layout"]["overlap_after"], j["overlap"]["total"]);
 }
 
+TEST(Cli, PageStylesWritePngPdfOrSvgAndReportEachPosesPanel) {
+  const fs::path dir = testing::scratch_dir("cli_render_pages");
+  const std::string strip = "render " + kWalk + " --style strip --poses 3 --width 240 --height 80 --spp 1 ";
+  const Result r = run(strip + "-o " + (dir / "strip.png").string() + " --report " + (dir / "strip.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(dir / "strip.json"));
+  EXPECT_EQ(j["style"], "strip");
+  ASSERT_EQ(j["panels"].size(), 3u);
+  ASSERT_EQ(j["poses"].size(), 3u);
+  for (size_t i = 0; i < 3; ++i) {
+    const nlohmann::json& p = j["poses"][i];
+    EXPECT_EQ(p["panel"], i) << "one pose a panel, in time order";
+    ASSERT_TRUE(p["ellipse"].is_object());
+    EXPECT_EQ(p["ellipse"]["centre"].size(), 2u);
+    EXPECT_EQ(p["ellipse"]["axes"].size(), 2u);
+    const nlohmann::json& rect = j["panels"][i];
+    EXPECT_GE(p["bbox"][0].get<int>(), rect[0].get<int>());
+    EXPECT_LE(p["bbox"][2].get<int>(), rect[0].get<int>() + rect[2].get<int>());
+  }
+  for (const std::string ext : {"pdf", "svg"}) {
+    const Result v = run(strip + "-o " + (dir / ("strip." + ext)).string());
+    ASSERT_EQ(v.exit_code, 0) << v.err;
+  }
+  EXPECT_EQ(slurp(dir / "strip.pdf").rfind("%PDF-", 0), 0u);
+  EXPECT_NE(slurp(dir / "strip.svg").find("<svg"), std::string::npos);
+  for (const std::string args : {"render " + kWalk + " --style panels --layout no-such -o " + (dir / "x.png").string(),
+                                 "render " + kWalk + " --style rows --rows 5 3 -o " + (dir / "x.png").string(),
+                                 "render " + kWalk + " --style comic -o " + (dir / "x.png").string()}) {
+    const Result bad = run(args);
+    EXPECT_EQ(bad.exit_code, 2) << args;
+    EXPECT_EQ(lines(bad.err), 1) << args << ": " << bad.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "x.png"));
+}
+
 TEST(Cli, RenderWritesExrWithItsAovs) {
   const fs::path dir = testing::scratch_dir("cli_render_exr");
   const Result r = run("render " + kWalk + kSmall + " -o " + (dir / "walk.exr").string());
