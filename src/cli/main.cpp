@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   synopsis::cli::add_select_command(app);
   synopsis::cli::add_eval_command(app);
   synopsis::cli::add_render_command(app);
+  synopsis::cli::add_batch_command(app);
   for (CLI::App* sub : app.get_subcommands({})) sub->set_version_flag("--version", "synopsis " SYNOPSIS_VERSION);
 
   try {
@@ -28,6 +29,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::cerr << "synopsis: " << e.what() << " (see synopsis --help)\n";
     return 2;
+  } catch (const synopsis::cli::ExitStatus& e) {
+    return e.code;
   } catch (const synopsis::InputError& e) {
     std::cerr << e.what() << "\n";
     return 2;

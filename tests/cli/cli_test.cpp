@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/run_binary.h"
 #include "test_paths.h"
 
 namespace synopsis {
@@ -19,32 +20,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
-
+using Result = testing::RunResult;
 using testing::slurp;
-
-Result run(const std::string& args) {
-  static const fs::path dir = testing::scratch_dir("cli_run");
-  const fs::path out = dir / "stdout", err = dir / "stderr";
-  const std::string cmd = std::string(SYNOPSIS_BINARY) + " " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
-}
-
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+Result run(const std::string& args) { return testing::run_synopsis(args, "cli_run"); }
+int lines(const std::string& s) { return testing::line_count(s); }
 
 const std::string kWalk = testing::shared_mocap("cmu_02_01_walk.bvh");
 const std::string kAmc = testing::shared_mocap("cmu_131_04_start_hop_stop.amc");
 
 TEST(Cli, HelpAndVersionOnEveryCommand) {
-  for (const std::string sub : {"", "info ", "aspects ", "select ", "eval ", "render "}) {
+  for (const std::string sub : {"", "info ", "aspects ", "select ", "eval ", "render ", "batch "}) {
     const Result help = run(sub + "--help");
     EXPECT_EQ(help.exit_code, 0) << sub;
     EXPECT_NE(help.out.find("Usage"), std::string::npos) << sub;
