@@ -133,7 +133,7 @@ std::vector<PageMark> path_marks(const std::vector<Eigen::Vector3f>& path, float
 }
 
 std::vector<PageMark> overview_marks(const std::vector<Eigen::Vector3f>& path, const std::vector<size_t>& segment_starts,
-                                     const PageRect& rect) {
+                                     const PageRect& rect, float min_span) {
   SYNOPSIS_CHECK(!path.empty() && !segment_starts.empty() && segment_starts.front() == 0);
   // Seen from above: x to the right, z down the page (a right-handed view from +y, not a mirror).
   Eigen::Vector2d low(path.front().x(), path.front().z()), high = low;
@@ -143,6 +143,9 @@ std::vector<PageMark> overview_marks(const std::vector<Eigen::Vector3f>& path, c
   }
   const double radius = std::max(5.0, rect.height / 30.0), margin = 2.0 * radius;
   const Eigen::Vector2d room(std::max(1.0, rect.width - 2.0 * margin), std::max(1.0, rect.height - 2.0 * margin));
+  const Eigen::Vector2d grow = ((Eigen::Vector2d::Constant(min_span) - (high - low)).cwiseMax(0.0)) / 2.0;
+  low -= grow;
+  high += grow;
   const Eigen::Vector2d span = (high - low).cwiseMax(1e-6);
   const double scale = std::min(room.x() / span.x(), room.y() / span.y());
   const Eigen::Vector2d offset = Eigen::Vector2d(rect.x, rect.y) + Eigen::Vector2d::Constant(margin) + 0.5 * (room - scale * span);

@@ -65,8 +65,9 @@ std::vector<PageMark> path_marks(const std::vector<Eigen::Vector3f>& path, float
                                  const PageRect& rect, const PathStyle& style);
 
 // The top-down map: `path` (the whole clip on the floor) cut at segment_starts (indices into
-// path, ascending, the first 0), fitted into rect with a margin.
+// path, ascending, the first 0), fitted into rect with a margin. The map spans at least
+// `min_span` world units, so a clip that stays in place draws as the small scribble it is.
 std::vector<PageMark> overview_marks(const std::vector<Eigen::Vector3f>& path, const std::vector<size_t>& segment_starts,
-                                     const PageRect& rect);
+                                     const PageRect& rect, float min_span);
 
 }  // namespace synopsis

@@ -123,6 +123,11 @@ OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const Sce
     setup.shifts = expand(p, candidates, &layout);
     out.layout = layout;
   }
+  if ((scene.trajectory || scene.arrow) && setup.shifts.empty()) {  // the cue's path is framed too
+    int first = shown.front().frame, last = first;
+    for (const KeyPose& p : shown) first = std::min(first, p.frame), last = std::max(last, p.frame);
+    setup.track = floor_path(clip, first, last, 0.0f);
+  }
   RenderedStrobe picture = render_strobe(clip, shown, in.rig, scene, in.materials, std::move(setup));
   out.stats += picture.frame.stats;
   if (out.layout) out.layout->overlap_after = picture.report.total_overlap;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "illustrate/cues.h"
 #include "illustrate/page_text.h"
@@ -75,6 +76,7 @@ void render_segments(const StyleInputs& in, RenderJobResult* r) {
     const Clip part = sub_clip(r->clip, seg.first, seg.last);
     SceneSpec view = spec;
     view.style = "strobe";
+    view.trajectory = true;  // frames the path drawn below
     view.selection.poses = std::min(spec.segment_poses, part.motion.frame_count);
     view.selection.priors.clear();
     for (int f : spec.selection.priors)
@@ -118,7 +120,10 @@ void render_segments(const StyleInputs& in, RenderJobResult* r) {
 
   const PanelPlace& map = placement.panels.back();
   const PageRect rect{map.image.x, map.image.y, map.image.width, map.image.height};
-  const std::vector<PageMark> marks = overview_marks(whole, starts, rect);
+  // At least two body heights across: a path that barely moves is not blown up into a scribble.
+  float low = std::numeric_limits<float>::infinity(), high = -low;
+  for (const Eigen::Vector3f& v : r->panels.front().scene.meshes.front().positions) low = std::min(low, v.y()), high = std::max(high, v.y());
+  const std::vector<PageMark> marks = overview_marks(whole, starts, rect, 2.0f * (high - low));
   r->page.marks.insert(r->page.marks.end(), marks.begin(), marks.end());
   PageMark frame;
   frame.kind = PageMark::Kind::kLine;

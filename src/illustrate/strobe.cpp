@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "illustrate/cues.h"
 #include "motion/kinematics.h"
 #include "render/framing.h"
 #include "util/error.h"
@@ -80,6 +81,27 @@ FramingRequest strobe_framing(const Clip& clip, const std::vector<KeyPose>& pose
   return request;
 }
 
+namespace {
+
+// The automatic camera; with a track (a direction cue's path, cues.h), framed so that the track,
+// drawn on the floor in front of the figures, is in the picture too. The view's direction does
+// not depend on the points framed, so the lead is measured once with the first framing.
+Camera frame_track(FramingRequest request, const std::vector<Eigen::Vector3f>& track, float floor_y,
+                   std::span<const TriangleMesh> poses) {
+  Camera camera = frame_motion(request).camera;
+  if (track.empty()) return camera;
+  Eigen::Vector3f towards(-camera.forward.x(), 0.0f, -camera.forward.z());
+  if (towards.norm() < 1e-4f) return camera;
+  towards = towards.normalized() * track_lead(camera, poses);
+  for (Eigen::Vector3f p : track) {
+    p.y() = floor_y;
+    request.points.push_back(p + towards);
+  }
+  return frame_motion(request).camera;
+}
+
+}  // namespace
+
 std::optional<Camera> fixed_camera(const CameraSpec& c) {
   if (!c.eye) return std::nullopt;
   const Eigen::Vector3f eye = c.eye->cast<float>(), target = c.target->cast<float>(), up = c.up.cast<float>();
@@ -114,7 +136,8 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
   for (TriangleMesh& prop : props) s.meshes.push_back(std::move(prop));
   if (setup.camera) s.camera = *setup.camera;
   else if (const std::optional<Camera> fixed = fixed_camera(scene.camera)) s.camera = *fixed;
-  else s.camera = frame_motion(strobe_framing(clip, poses, s.meshes, scene)).camera;
+  else s.camera = frame_track(strobe_framing(clip, poses, s.meshes, scene), setup.track, floor_y,
+                               std::span<const TriangleMesh>(s.meshes.data(), poses.size()));
 
   World& w = s.world;
   for (size_t i = 0; i < s.meshes.size(); ++i) {

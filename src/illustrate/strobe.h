@@ -63,6 +63,8 @@ struct StrobeSetup {
   std::optional<float> floor_height;    // instead of the floor rule
   std::vector<bool> opaque;             // empty, or one per pose: full opacity whatever the rank's
                                         // material says (the strobe's poses in free space)
+  std::vector<Eigen::Vector3f> track;   // a direction cue's path (cues.h; heights ignored): the
+                                        // automatic camera frames it too, on the floor in front
 };
 
 StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
