@@ -76,13 +76,11 @@ SceneSpec base_scene(const BatchCommand& cmd) {
     s.image.width = kThumbnailWidth;
     s.image.height = kThumbnailHeight;
     s.image.spp = kThumbnailSpp;
-    s.image.sized = true;
   }
   if (cmd.width.has_value() != cmd.height.has_value()) throw InputError("batch: --width and --height go together");
   if (cmd.width) {
     s.image.width = *cmd.width;
     s.image.height = *cmd.height;
-    s.image.sized = true;
   }
   if (cmd.spp) s.image.spp = *cmd.spp;
   if (cmd.seed) s.image.seed = *cmd.seed;
@@ -232,7 +230,7 @@ void run_batch(const BatchCommand& cmd) {
                                : "shard " + std::to_string(shard.index) + " of " + std::to_string(shard.count) + ", " +
                                      std::to_string(n) + " of " + std::to_string(library.size()) + " clips");
   sheet.cell_width = kCellWidth;
-  sheet.cell_height = scene.image.sized ? std::clamp(static_cast<int>(std::lround(static_cast<double>(kCellWidth) *
+  sheet.cell_height = scene.image.width > 0 ? std::clamp(static_cast<int>(std::lround(static_cast<double>(kCellWidth) *
                                                                                    scene.image.height / scene.image.width)),
                                                      60, 480)
                                         : kCellWidth * 9 / 16;

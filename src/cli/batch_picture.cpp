@@ -58,7 +58,7 @@ std::string settings_fingerprint(const SceneSpec& s, const AspectOptions& a) {
   J j;
   j["synopsis"] = SYNOPSIS_VERSION;
   j["style"] = s.style;
-  j["size"] = s.image.sized ? J{s.image.width, s.image.height} : J("style default");
+  j["size"] = s.image.width > 0 ? J{s.image.width, s.image.height} : J("style default");
   j["spp"] = s.image.spp;
   j["seed"] = s.image.seed;
   j["poses"] = s.selection.poses;

@@ -47,7 +47,6 @@ SceneSpec scene_of(const RenderCommand& cmd) {
   if (cmd.poses) s.selection.poses = *cmd.poses;
   if (cmd.width) s.image.width = *cmd.width;
   if (cmd.height) s.image.height = *cmd.height;
-  if (cmd.width || cmd.height) s.image.sized = true;
   if (!cmd.layout.empty()) s.layout = cmd.layout;
   if (!cmd.rows.empty()) {
     if (!std::is_sorted(cmd.rows.begin(), cmd.rows.end()) || std::adjacent_find(cmd.rows.begin(), cmd.rows.end()) != cmd.rows.end())

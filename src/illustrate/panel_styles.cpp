@@ -61,10 +61,10 @@ void render_pose_panels(const StyleInputs& in, RenderJobResult* r) {
   PanelPlan sizing = plan(spec, nullptr);
   const bool generated = spec.style != "panels";
   SceneSpec unsized = spec;
-  unsized.image.sized = false;
-  const auto [width, height] = generated ? style_size(unsized, sizing.poses)
-                                         : std::pair{sizing.layout.page.width, sizing.layout.page.height};
-  if (!spec.image.sized) spec.image.width = width, spec.image.height = height;
+  unsized.image.width = unsized.image.height = 0;
+  const std::pair<int, int> own{sizing.layout.page.width, sizing.layout.page.height};
+  const auto [width, height] = style_size(unsized, sizing.poses, own);
+  std::tie(spec.image.width, spec.image.height) = style_size(spec, sizing.poses, own);
   // A page drawn at another size than its own keeps its proportions: margins, gutters, fonts
   // and borders scale with it.
   const double factor = std::min(static_cast<double>(spec.image.width) / width, static_cast<double>(spec.image.height) / height);

@@ -62,14 +62,18 @@ KeyPoseOptions key_pose_options(const SceneSpec& scene, const AspectOptions& asp
   return o;
 }
 
-std::pair<int, int> style_size(const SceneSpec& scene, int poses) {
-  if (scene.image.sized) return {scene.image.width, scene.image.height};
-  if (scene.style == "thumbnail") return {320, 180};
-  if (scene.style == "strip") return {std::min(16384, 240 * poses + 2 * kPageMargin), 420};
+std::pair<int, int> style_size(const SceneSpec& scene, int poses, std::pair<int, int> own) {
+  if (scene.style == "thumbnail") own = {320, 180};
+  if (scene.style == "strip") own = {std::min(16384, 240 * poses + 2 * kPageMargin), 420};
   if (scene.style == "rows")
-    return {std::min(16384, 200 * scene.rows.back() + 2 * kPageMargin), 300 * static_cast<int>(scene.rows.size()) + 2 * kPageMargin};
-  if (scene.style == "segments") return {1600, 900};
-  return {1280, 720};  // panels: the template's, decided by panel_styles
+    own = {std::min(16384, 200 * scene.rows.back() + 2 * kPageMargin), 300 * static_cast<int>(scene.rows.size()) + 2 * kPageMargin};
+  if (scene.style == "segments") own = {1600, 900};
+  const int w = scene.image.width, h = scene.image.height;
+  if (w > 0 && h > 0) return {w, h};
+  // One side given: the other keeps the style's proportions.
+  if (w > 0) return {w, std::clamp(static_cast<int>(std::lround(static_cast<double>(w) * own.second / own.first)), 8, 16384)};
+  if (h > 0) return {std::clamp(static_cast<int>(std::lround(static_cast<double>(h) * own.first / own.second)), 8, 16384), h};
+  return own;
 }
 
 RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspects) {
@@ -93,7 +97,7 @@ RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspec
     const auto [width, height] = style_size(spec, spec.selection.poses);
     r.scene.image.width = width;
     r.scene.image.height = height;
-    if (style == "thumbnail" && !spec.image.sized) r.scene.image.spp = std::min(spec.image.spp, 8);
+    if (style == "thumbnail" && spec.image.width == 0 && spec.image.height == 0) r.scene.image.spp = std::min(spec.image.spp, 8);
     OnePicture one = render_one_picture(in, r.clip, r.scene);
     r.key_poses = std::move(one.key_poses);
     r.decisions = std::move(one.decisions);

@@ -87,8 +87,10 @@ struct RenderJobResult {
   RenderStats stats;    // summed over every render, probes included
 };
 
-// The picture size of a scene: its own if it gives one, else its style's default.
-std::pair<int, int> style_size(const SceneSpec& scene, int poses);
+// The picture size of a scene: its own if it gives both sides; one side and the style's
+// proportions if it gives one; else the style's own (`own` for a style without a fixed size:
+// panels pass their template's page). `poses`: the strip's panel count.
+std::pair<int, int> style_size(const SceneSpec& scene, int poses, std::pair<int, int> own = {1280, 720});
 
 // The key-pose options a scene asks for (the aspects come from the caller: they are analysis
 // settings, not scene settings).

@@ -49,9 +49,9 @@ void render_segments(const StyleInputs& in, RenderJobResult* r) {
   r->segments = segment_clip(r->clip, options);
   const int count = static_cast<int>(r->segments.size());
   SceneSpec unsized = spec;
-  unsized.image.sized = false;
+  unsized.image.width = unsized.image.height = 0;
   const auto [width, height] = style_size(unsized, spec.segment_poses);
-  if (!spec.image.sized) spec.image.width = width, spec.image.height = height;
+  std::tie(spec.image.width, spec.image.height) = style_size(spec, spec.segment_poses);
   const double factor = std::min(static_cast<double>(spec.image.width) / width, static_cast<double>(spec.image.height) / height);
   PageTemplate layout = scaled_template(segments_layout(count), std::clamp(factor, 0.3, 4.0));
   const double dt = r->clip.motion.frame_time;

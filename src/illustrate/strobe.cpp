@@ -115,6 +115,7 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
   const std::vector<Eigen::Vector3f>& shifts = setup.shifts;
   SYNOPSIS_CHECK(shifts.empty() || shifts.size() == poses.size());
   SYNOPSIS_CHECK(setup.opaque.empty() || setup.opaque.size() == poses.size());
+  SYNOPSIS_CHECK(scene.image.width > 0 && scene.image.height > 0);  // sized by style_size (render_job.h)
   if (poses.empty()) throw InputError("strobe: no key poses to draw");
   if (poses.size() + props.size() > static_cast<size_t>(kMaxInstances))
     throw InputError("strobe: " + std::to_string(poses.size()) + " poses and " + std::to_string(props.size()) +

@@ -67,6 +67,7 @@ struct StrobeSetup {
                                         // automatic camera frames it too, on the floor in front
 };
 
+// `scene` must have its picture size (render_job.h style_size fills in a style's own).
 StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
                          const MaterialLibrary& materials, StrobeSetup setup = {});
 

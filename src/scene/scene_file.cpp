@@ -126,9 +126,8 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   style.reject_unknown_keys();
 
   const JsonObject image = root.object("image");
-  s.image.width = image.integer("width", s.image.width, 8, 16384);
-  s.image.height = image.integer("height", s.image.height, 8, 16384);
-  s.image.sized = image.has("width") || image.has("height");
+  if (image.has("width")) s.image.width = image.integer("width", 0, 8, 16384);
+  if (image.has("height")) s.image.height = image.integer("height", 0, 8, 16384);
   s.image.spp = image.integer("spp", s.image.spp, 1, 4096);
   s.image.seed = image.integer("seed", s.image.seed, 0, 1 << 30);
   s.image.alpha = image.boolean("alpha", false);

@@ -38,9 +38,9 @@
 //               "rows": [3, 5, 7],                     rows: the hierarchy, poses per row
 //               "layout": "grid-2x2",                  panels: a layout/ name or a layout file
 //               "max_segments": 4, "segment_poses": 4},   segments: views and poses per view
-//     "image": {"width": 1280, "height": 720, "spp": 16, "seed": 1, "alpha": false},
+//     "image": {"width": null, "height": null, "spp": 16, "seed": 1, "alpha": false},
 //                                         width x height is the whole picture; left out, each
-//                                         style picks its own (render_job.h)
+//                                         style picks its own (render_job.h style_size)
 //     "output": null, "report": null      where `synopsis render SCENE` writes without -o/--report
 //   }
 // Colours are sRGB, "#RRGGBB" or [r, g, b] in [0, 1].
@@ -107,10 +107,10 @@ struct PropSpec {
 };
 
 struct ImageSpecification {
-  int width = 1280, height = 720, spp = 16;
+  int width = 0, height = 0;  // pixels; 0 = the style's own (render_job.h style_size)
+  int spp = 16;
   int seed = 1;
   bool alpha = false;
-  bool sized = false;  // width or height given: the picture's size; otherwise the style's default
 };
 
 struct SceneSpec {

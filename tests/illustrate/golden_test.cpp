@@ -19,7 +19,6 @@ void expect_golden(const std::string& scene_file, const std::string& style, int 
   scene.style = style;
   scene.image.width = width;
   scene.image.height = height;
-  scene.image.sized = true;
   scene.image.spp = spp;
   const RenderJobResult r = run_render_job(scene, {});
   const std::string name = style + "_" + std::filesystem::path(scene_file).stem().string() + "_" + std::to_string(width) + "x" +

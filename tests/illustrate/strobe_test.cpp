@@ -34,7 +34,6 @@ SceneSpec small_scene() {
   s.clip = testing::source_path("scenes/clips/cmu_131_04_start_hop_stop.bvh");
   s.image.width = 200;
   s.image.height = 80;
-  s.image.sized = true;
   s.image.spp = 4;
   return s;
 }

@@ -18,7 +18,6 @@ SceneSpec hop_scene(const std::string& style, int width, int height) {
   s.style = style;
   s.image.width = width;
   s.image.height = height;
-  s.image.sized = true;
   s.image.spp = 1;
   s.outline = false;
   return s;
@@ -26,6 +25,25 @@ SceneSpec hop_scene(const std::string& style, int width, int height) {
 
 bool inside(const PageRect& outer, const std::array<int, 4>& box) {
   return box[0] >= outer.x && box[1] >= outer.y && box[2] <= outer.x + outer.width && box[3] <= outer.y + outer.height;
+}
+
+TEST(Styles, ASizeLeftOutIsTheStylesOwnAndOneSideKeepsItsProportions) {
+  SceneSpec s;
+  s.style = "thumbnail";
+  EXPECT_EQ(style_size(s, 7), std::make_pair(320, 180));
+  s.image.width = 640;
+  EXPECT_EQ(style_size(s, 7), std::make_pair(640, 360));
+  s.image.width = 0;
+  s.image.height = 90;
+  EXPECT_EQ(style_size(s, 7), std::make_pair(160, 90));
+  s.style = "strip";
+  s.image.height = 0;
+  EXPECT_EQ(style_size(s, 5), std::make_pair(240 * 5 + 32, 420)) << "240 x 420 a panel and the margins";
+  s.style = "panels";
+  EXPECT_EQ(style_size(s, 4, {1600, 1200}), std::make_pair(1600, 1200)) << "the template's page";
+  s.image.width = 100;
+  s.image.height = 50;
+  EXPECT_EQ(style_size(s, 4, {1600, 1200}), std::make_pair(100, 50)) << "both sides given: as given";
 }
 
 TEST(Styles, AStripShowsTheRankedPosesOneAPanelInTimeOrderWithOneView) {
@@ -124,7 +142,6 @@ TEST(Styles, PanelsFollowTheirTemplate) {
 
 TEST(Styles, AThumbnailIsSmallWithRankOneOpaqueAndGhostsBehind) {
   SceneSpec scene = hop_scene("thumbnail", 0, 0);
-  scene.image.sized = false;
   scene.image.spp = 16;
   const RenderJobResult r = run_render_job(scene, {});
   EXPECT_EQ(r.page.width, 320);

@@ -29,7 +29,7 @@ TEST(SceneFile, AClipAloneTakesEveryDefault) {
   EXPECT_FALSE(s.camera.eye.has_value());
   EXPECT_EQ(s.lights.key.intensity, d.lights.key.intensity);
   EXPECT_TRUE(s.floor.enabled);
-  EXPECT_EQ(s.image.width, 1280);
+  EXPECT_EQ(s.image.width, 0);  // the style's own size
   EXPECT_EQ(s.image.spp, 16);
   EXPECT_TRUE(s.materials.empty());
   EXPECT_EQ(s.style, "strobe");
