@@ -18,6 +18,7 @@
 #include "scene/material_file.h"
 #include "util/error.h"
 #include "util/parallel.h"
+#include "util/progress.h"
 
 namespace synopsis::cli {
 
@@ -135,7 +136,13 @@ void run_render(RenderCommand& cmd) {
   if (!cmd.obj.empty() && std::filesystem::path(cmd.obj).extension() != ".obj")
     throw InputError(cmd.obj + ": expected a mesh file ending in .obj");
   set_thread_count(cmd.threads);
-  const RenderJobResult r = run_render_job(scene, cmd.analysis.resolve());
+  RenderJobResult r;
+  {
+    // A bar on stderr while the picture renders, when stderr is a terminal.
+    Progress bar(1000);
+    bar.set_label(scene.output);
+    r = run_render_job(scene, cmd.analysis.resolve(), [&bar](double share) { bar.set_done(static_cast<int>(share * 1000.0)); });
+  }
 
   const std::string frames = list_text(r.report, &PoseReport::frame);
   const ImageMetadata metadata = {{"synopsis:clip", r.clip.path}, {"synopsis:style", r.scene.style},

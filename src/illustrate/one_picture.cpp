@@ -128,7 +128,7 @@ OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const Sce
     for (const KeyPose& p : shown) first = std::min(first, p.frame), last = std::max(last, p.frame);
     setup.track = floor_path(clip, first, last, 0.0f);
   }
-  RenderedStrobe picture = render_strobe(clip, shown, in.rig, scene, in.materials, std::move(setup));
+  RenderedStrobe picture = render_strobe(clip, shown, in.rig, scene, in.materials, std::move(setup), in.tally.on_tile());
   out.stats += picture.frame.stats;
   if (out.layout) out.layout->overlap_after = picture.report.total_overlap;
   out.panel.rect = {0, 0, picture.frame.width, picture.frame.height};

@@ -1,6 +1,8 @@
 // strip, rows and panels: one pose a panel, every panel the same view and scale (panel_camera.h).
 #include <algorithm>
 #include <map>
+#include <set>
+#include <tuple>
 
 #include "illustrate/cues.h"
 #include "illustrate/page_text.h"
@@ -94,6 +96,12 @@ void render_pose_panels(const StyleInputs& in, RenderJobResult* r) {
   r->page.background = p.layout.page.background;
   r->page.alpha = spec.image.alpha;
   add_title(p.layout, placement, r->clip.path, spec.style, &r->page);
+  std::set<std::tuple<int, int, int>> renders;  // (pose, width, height): what will be rendered
+  std::int64_t pixels = 0;
+  for (size_t k = 0; k < placement.panels.size(); ++k)
+    if (const int t = p.pose_of_panel[k]; t >= 0 && renders.emplace(t, placement.panels[k].image.width, placement.panels[k].image.height).second)
+      pixels += static_cast<std::int64_t>(placement.panels[k].image.width) * placement.panels[k].image.height;
+  in.tally.expect(pixels);
   std::map<std::pair<int, int>, std::vector<Camera>> cameras;  // by panel size
   std::map<std::tuple<int, int, int>, size_t> rendered;        // (pose, width, height) -> panel
   for (size_t k = 0; k < placement.panels.size(); ++k) {
@@ -123,7 +131,8 @@ void render_pose_panels(const StyleInputs& in, RenderJobResult* r) {
       setup.camera = shot[static_cast<size_t>(t)];
       setup.floor_height = floor;
       setup.opaque = {true};
-      RenderedStrobe picture = render_strobe(r->clip, {by_time[static_cast<size_t>(t)]}, in.rig, one, in.materials, std::move(setup));
+      RenderedStrobe picture =
+          render_strobe(r->clip, {by_time[static_cast<size_t>(t)]}, in.rig, one, in.materials, std::move(setup), in.tally.on_tile());
       r->stats += picture.frame.stats;
       rendered[key] = r->panels.size();
       panel.scene = std::move(picture.scene);

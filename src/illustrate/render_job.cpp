@@ -76,7 +76,7 @@ std::pair<int, int> style_size(const SceneSpec& scene, int poses, std::pair<int,
   return own;
 }
 
-RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspects) {
+RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspects, const JobProgress& progress) {
   RenderJobResult r;
   r.scene = spec;
   LoadOptions load;
@@ -87,7 +87,8 @@ RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspec
   const std::vector<TriangleMesh> props = load_props(spec);
   r.rig = std::make_unique<Rig>(spec.rig.kind == RigSpec::Kind::kObj ? bind_obj_mesh(spec.rig.mesh, r.clip.skeleton, {spec.rig.map})
                                                                      : make_mannequin(r.clip.skeleton));
-  const StyleInputs in{*r.rig, materials, props, aspects};
+  PixelTally tally(progress);
+  const StyleInputs in{*r.rig, materials, props, aspects, tally};
   const std::string& style = spec.style;
   if (style == "strip" || style == "rows" || style == "panels") {
     render_pose_panels(in, &r);
@@ -98,6 +99,7 @@ RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspec
     r.scene.image.width = width;
     r.scene.image.height = height;
     if (style == "thumbnail" && spec.image.width == 0 && spec.image.height == 0) r.scene.image.spp = std::min(spec.image.spp, 8);
+    tally.expect(static_cast<std::int64_t>(width) * height);
     OnePicture one = render_one_picture(in, r.clip, r.scene);
     r.key_poses = std::move(one.key_poses);
     r.decisions = std::move(one.decisions);

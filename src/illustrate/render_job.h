@@ -44,6 +44,7 @@
 // Errors: InputError from any reader or stage (bad files, impossible requests).
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -96,6 +97,9 @@ std::pair<int, int> style_size(const SceneSpec& scene, int poses, std::pair<int,
 // settings, not scene settings).
 KeyPoseOptions key_pose_options(const SceneSpec& scene, const AspectOptions& aspects);
 
-RenderJobResult run_render_job(const SceneSpec& scene, const AspectOptions& aspects);
+// Told, from the render threads, the share (0..1) of the final picture's pixels rendered so far.
+using JobProgress = std::function<void(double)>;
+
+RenderJobResult run_render_job(const SceneSpec& scene, const AspectOptions& aspects, const JobProgress& progress = {});
 
 }  // namespace synopsis

@@ -67,6 +67,10 @@ void render_segments(const StyleInputs& in, RenderJobResult* r) {
   r->page.background = spec.background;
   r->page.alpha = spec.image.alpha;
 
+  std::int64_t pixels = 0;
+  for (int s = 0; s < count; ++s)
+    pixels += static_cast<std::int64_t>(placement.panels[static_cast<size_t>(s)].image.width) * placement.panels[static_cast<size_t>(s)].image.height;
+  in.tally.expect(pixels);
   std::vector<Eigen::Vector3f> whole;
   std::vector<size_t> starts;
   for (int s = 0; s < count; ++s) {

@@ -184,9 +184,10 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
 }
 
 RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
-                             const MaterialLibrary& materials, StrobeSetup setup) {
+                             const MaterialLibrary& materials, StrobeSetup setup, const std::function<void(int)>& on_tile) {
   RenderedStrobe r;
   r.scene = build_strobe(clip, poses, rig, scene, materials, std::move(setup));
+  r.scene.options.on_tile = on_tile;
   r.frame = render(r.scene.world, r.scene.camera, r.scene.options);
   r.report = measure_strobe(r.scene, r.frame);
   return r;

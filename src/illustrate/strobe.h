@@ -112,7 +112,8 @@ struct RenderedStrobe {
   StrobeReport report;
 };
 RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
-                             const MaterialLibrary& materials, StrobeSetup setup = {});
+                             const MaterialLibrary& materials, StrobeSetup setup = {},
+                             const std::function<void(int)>& on_tile = {});
 
 // The frame's instance mask with only the poses' bits (instances 0..poses-1; props dropped).
 std::vector<std::uint64_t> pose_masks(const Frame& frame, int poses);

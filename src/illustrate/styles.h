@@ -7,6 +7,10 @@
 //   render_segments     segments: one strobe a part of the clip, and a map    segments_style.cpp
 #pragma once
 
+#include <algorithm>
+#include <atomic>
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -16,11 +20,30 @@
 namespace synopsis {
 
 // What every style needs besides the clip and the scene.
+// The final renders' pixels done, for a JobProgress: a style says how many it will render
+// (expect) before it starts; probes are not counted.
+class PixelTally {
+ public:
+  explicit PixelTally(const JobProgress& report) : report_(report) {}
+  void expect(std::int64_t pixels) { total_ = std::max<std::int64_t>(1, pixels); }
+  // A renderer's on_tile; empty when nobody listens.
+  std::function<void(int)> on_tile() {
+    if (!report_) return {};
+    return [this](int pixels) { report_(std::min(1.0, static_cast<double>(done_ += pixels) / static_cast<double>(total_))); };
+  }
+
+ private:
+  const JobProgress& report_;
+  std::atomic<std::int64_t> done_{0};
+  std::atomic<std::int64_t> total_{1};
+};
+
 struct StyleInputs {
   const Rig& rig;
   const MaterialLibrary& materials;
   const std::vector<TriangleMesh>& props;
   const AspectOptions& aspects;
+  PixelTally& tally;
 };
 
 // Pages of panels keep this free border around everything, pixels.

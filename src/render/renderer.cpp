@@ -358,6 +358,7 @@ Frame Renderer::render(const World& world, const Camera& camera, const RenderOpt
             if (options.outline) centres[i] = c;
             shade_pixel(job, x, y, &frame.rgba[4 * i], local);
           }
+        if (options.on_tile) options.on_tile((std::min(x0 + kTile, w) - x0) * (std::min(y0 + kTile, h) - y0));
       }
       counts[t] = local;
     }

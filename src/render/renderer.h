@@ -62,6 +62,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <memory>
 
 #include "render/camera.h"
@@ -84,6 +85,9 @@ struct RenderOptions {
   bool outline = false;
   Eigen::Vector3f ink{0.02f, 0.02f, 0.025f};  // linear
   float crease_angle = 55.0f;                 // degrees
+  // Called from the render threads after each finished tile with its pixel count (a progress
+  // bar); must be thread-safe. Not part of the picture.
+  std::function<void(int pixels)> on_tile;
 };
 
 // Keeps the Embree scene between renders: rendering the same world again (another camera, other

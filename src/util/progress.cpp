@@ -108,6 +108,13 @@ void Progress::advance(std::string_view label) {
   redraw_locked(done_ >= total_);
 }
 
+void Progress::set_done(int done) {
+  if (!drawing_) return;
+  std::lock_guard lock(mutex_);
+  done_ = std::clamp(done, done_, total_);
+  redraw_locked(done_ >= total_);
+}
+
 void Progress::finish() {
   if (!drawing_) return;
   {

@@ -51,6 +51,8 @@ class Progress {
   void set_label(std::string_view label);
   // One more item done (and, if given, the label to show next).
   void advance(std::string_view label = {});
+  // `done` items done in all (for work measured in parts, e.g. thousandths of a picture).
+  void set_done(int done);
   // Draws the final line and a newline; later calls do nothing.
   void finish();
 
