@@ -44,7 +44,11 @@ SceneSpec scene_of(const RenderCommand& cmd) {
   if (!cmd.asf.empty()) s.asf = cmd.asf;
   if (cmd.scale) s.scale = *cmd.scale;
   if (!cmd.method.empty()) s.selection.method = cmd.method;
-  if (!cmd.style.empty()) s.style = cmd.style;
+  if (!cmd.style.empty() && cmd.style != s.style) {
+    // The scene's size was chosen for its own style; another style brings its own size.
+    s.style = cmd.style;
+    s.image.width = s.image.height = 0;
+  }
   if (cmd.poses) s.selection.poses = *cmd.poses;
   if (cmd.width) s.image.width = *cmd.width;
   if (cmd.height) s.image.height = *cmd.height;

@@ -427,7 +427,12 @@ void write_page(const std::filesystem::path& path, const Page& page, const Image
     options.background = linear(page.background);
     options.alpha = page.alpha;
     options.metadata = metadata;
-    write_frame(path, compose_page(page), options);
+    // A picture that is its one panel, with nothing drawn over it, is written as rendered: no
+    // copy, and an EXR keeps the render's alpha for compositing.
+    const bool bare = page.panels.size() == 1 && page.marks.empty() && page.texts.empty() &&
+                      page.panels[0].border_width <= 0.0 && page.panels[0].rect.x == 0 && page.panels[0].rect.y == 0 &&
+                      page.panels[0].frame.width == page.width && page.panels[0].frame.height == page.height;
+    write_frame(path, bare ? page.panels[0].frame : compose_page(page), options);
     return;
   }
   if (e == ".pdf" || e == ".svg") {

@@ -18,6 +18,9 @@
 //            out = overlay + (1 - overlay alpha) page, alpha likewise. The AOVs are left as the
 //            panels made them: a caption over a pose does not hide the pose's id.
 //   PNG      8-bit sRGB, RGB (or RGBA with page.alpha); EXR linear, as frame_file.h describes.
+//   bare     a page that is one panel covering it, with no border, marks or texts (a strobe
+//            without cues) is written from the panel's frame as it is: no copy, and an EXR
+//            keeps the render's alpha for compositing, as a single render always has.
 //
 // Vector (a cairo PDF or SVG surface of width x height points; SVG in CSS pixels, so a browser
 // shows it at the PNG's size):

@@ -311,6 +311,11 @@ TEST(Cli, RenderWritesExrWithItsAovs) {
   for (const char* c : {"R", "G", "B", "A", "Z", "id", "rank", "normal.X"})
     EXPECT_NE(std::find(names.begin(), names.end(), c), names.end()) << c;
   EXPECT_FALSE(in->spec().get_string_attribute("synopsis:frames").empty());
+  // A single render keeps its alpha for compositing: the background is transparent.
+  const int a = static_cast<int>(std::find(names.begin(), names.end(), "A") - names.begin());
+  std::vector<float> alpha(static_cast<size_t>(in->spec().width) * in->spec().height);
+  ASSERT_TRUE(in->read_image(0, 0, a, a + 1, OIIO::TypeDesc::FLOAT, alpha.data()));
+  EXPECT_EQ(*std::min_element(alpha.begin(), alpha.end()), 0.0f);
 }
 
 TEST(Cli, RenderRefusesBadRequestsAndWritesNothing) {
