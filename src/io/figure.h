@@ -22,8 +22,11 @@ struct CairoDeleter {
 using Surface = std::unique_ptr<cairo_surface_t, CairoDeleter>;
 using Context = std::unique_ptr<cairo_t, CairoDeleter>;
 
-// A context drawing on `surface`, with the figures' text rendering: grey antialiasing, slight
-// hinting (the same glyphs on every machine's cairo, so re-drawn figures give the same bytes).
+// A context drawing on `surface`, with the figures' text rendering: grey antialiasing and no
+// hinting, of outlines or metrics. Hinted glyphs come out of FreeType's and cairo's caches
+// differently depending on what was drawn before in the process (a page drawn after another
+// moved its labels by a pixel); unhinted, a glyph is the font's outline scaled, so a figure is
+// the same bytes whether it is the first drawn or the hundredth (batch), on every machine.
 Context canvas(cairo_surface_t* surface);
 // canvas() with the surface painted white first.
 Context white_canvas(cairo_surface_t* surface);

@@ -14,13 +14,17 @@
 namespace synopsis {
 namespace {
 
-void expect_golden(const std::string& scene_file, const std::string& style, int width, int height, int spp = 8) {
+SceneSpec small(const std::string& scene_file, const std::string& style, int width, int height, int spp) {
   SceneSpec scene = read_scene_file(testing::source_path("scenes/" + scene_file));
   scene.style = style;
   scene.image.width = width;
   scene.image.height = height;
   scene.image.spp = spp;
-  const RenderJobResult r = run_render_job(scene, {});
+  return scene;
+}
+
+void expect_golden(const std::string& scene_file, const std::string& style, int width, int height, int spp = 8) {
+  const RenderJobResult r = run_render_job(small(scene_file, style, width, height, spp), {});
   const std::string name = style + "_" + std::filesystem::path(scene_file).stem().string() + "_" + std::to_string(width) + "x" +
                            std::to_string(height);
   write_page(name + ".png", r.page, {});
@@ -45,6 +49,13 @@ TEST(Golden, Strip) { expect_golden("default.json", "strip", 480, 150); }
 TEST(Golden, Rows) { expect_golden("default.json", "rows", 420, 320); }
 TEST(Golden, Panels) { expect_golden("default.json", "panels", 400, 300); }
 TEST(Golden, Segments) { expect_golden("navigate.json", "segments", 400, 225, 4); }
+
+// A batch draws many pages in one process: what was drawn before must not change a page (hinted
+// glyphs once came out of the font caches a pixel off after a panels page's title and captions).
+TEST(Golden, SegmentsDrawnAfterAPanelsPageMatchTheirGolden) {
+  write_page("after_panels.png", run_render_job(small("default.json", "panels", 400, 300, 1), {}).page, {});
+  expect_golden("navigate.json", "segments", 400, 225, 4);
+}
 
 }  // namespace
 }  // namespace synopsis
