@@ -3,6 +3,7 @@
 // ray traced into one picture or page, in any style (illustrate/render_job.h).
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -50,6 +51,11 @@ SceneSpec scene_of(const RenderCommand& cmd) {
     s.image.width = s.image.height = 0;
   }
   if (cmd.poses) s.selection.poses = *cmd.poses;
+  // One side given on the command line keeps the scene's proportions.
+  if (cmd.width.has_value() != cmd.height.has_value() && s.image.width > 0 && s.image.height > 0) {
+    if (cmd.width) s.image.height = std::clamp(static_cast<int>(std::lround(1.0 * s.image.height * *cmd.width / s.image.width)), 8, 16384);
+    else s.image.width = std::clamp(static_cast<int>(std::lround(1.0 * s.image.width * *cmd.height / s.image.height)), 8, 16384);
+  }
   if (cmd.width) s.image.width = *cmd.width;
   if (cmd.height) s.image.height = *cmd.height;
   if (!cmd.layout.empty()) s.layout = cmd.layout;
