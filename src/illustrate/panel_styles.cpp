@@ -15,43 +15,47 @@ namespace synopsis {
 
 namespace {
 
-// What the style puts where: the template, and for each of its panels the pose it shows (an
-// index into the poses in time order), or -1 for a panel left empty.
-struct PanelPlan {
+// The style's template and how many poses it shows.
+struct PanelTemplate {
   PageTemplate layout;
   int poses = 0;
-  std::vector<int> pose_of_panel;
 };
 
-PanelPlan plan(const SceneSpec& spec, const std::vector<KeyPose>* by_rank) {
-  PanelPlan p;
+PanelTemplate panel_template(const SceneSpec& spec) {
+  PanelTemplate p;
   if (spec.style == "panels") {
     p.layout = read_layout_file(find_layout(spec.layout, SYNOPSIS_LAYOUT_DIR));
     p.poses = static_cast<int>(p.layout.panels.size());
-  } else if (spec.style == "strip") {
+    return p;
+  }
+  if (spec.style == "strip") {
     p.poses = spec.selection.poses;
     p.layout = grid_template(1, p.poses);
     p.layout.caption.text = "#{rank} \u00b7 {time} s";
   } else {
     p.poses = spec.rows.back();
+    if (static_cast<int>(spec.rows.size()) * p.poses > kMaxLayoutPanels)
+      throw InputError("rows: " + std::to_string(spec.rows.size()) + " rows of " + std::to_string(p.poses) +
+                       " columns are more than the " + std::to_string(kMaxLayoutPanels) + " panels a page holds");
     p.layout = grid_template(static_cast<int>(spec.rows.size()), p.poses);
     p.layout.caption.text = "#{rank}";
   }
-  if (spec.style != "panels") p.layout.page.margin = kPageMargin;
-  if (!by_rank) return p;
-  // Poses in time order; for rows, row r shows those ranked within its count, each in its column.
-  std::vector<int> rank_in_time(static_cast<size_t>(p.poses));
-  std::vector<int> order(static_cast<size_t>(p.poses));
-  for (int i = 0; i < p.poses; ++i) order[static_cast<size_t>(i)] = i;
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return (*by_rank)[static_cast<size_t>(a)].frame < (*by_rank)[static_cast<size_t>(b)].frame; });
-  for (int t = 0; t < p.poses; ++t) rank_in_time[static_cast<size_t>(t)] = (*by_rank)[static_cast<size_t>(order[static_cast<size_t>(t)])].rank;
+  p.layout.page.margin = kPageMargin;
+  return p;
+}
+
+// For each panel of the template, the pose it shows: an index into `by_time`, or -1 for a panel
+// left empty. Rows: row r shows the poses ranked within rows[r], each in its column.
+std::vector<int> pose_of_panel(const SceneSpec& spec, const std::vector<KeyPose>& by_time) {
+  std::vector<int> panels;
+  const int n = static_cast<int>(by_time.size());
   if (spec.style != "rows") {
-    for (int t = 0; t < p.poses; ++t) p.pose_of_panel.push_back(t);
-    return p;
+    for (int t = 0; t < n; ++t) panels.push_back(t);
+    return panels;
   }
   for (const int count : spec.rows)
-    for (int t = 0; t < p.poses; ++t) p.pose_of_panel.push_back(rank_in_time[static_cast<size_t>(t)] <= count ? t : -1);
-  return p;
+    for (int t = 0; t < n; ++t) panels.push_back(by_time[static_cast<size_t>(t)].rank <= count ? t : -1);
+  return panels;
 }
 
 PageRect page_rect(const PixelRect& r) { return {r.x, r.y, r.width, r.height}; }
@@ -60,7 +64,7 @@ PageRect page_rect(const PixelRect& r) { return {r.x, r.y, r.width, r.height}; }
 
 void render_pose_panels(const StyleInputs& in, RenderJobResult* r) {
   SceneSpec& spec = r->scene;
-  PanelPlan sizing = plan(spec, nullptr);
+  PanelTemplate sizing = panel_template(spec);
   const bool generated = spec.style != "panels";
   SceneSpec unsized = spec;
   unsized.image.width = unsized.image.height = 0;
@@ -81,10 +85,10 @@ void render_pose_panels(const StyleInputs& in, RenderJobResult* r) {
   KeyPoseOptions options = key_pose_options(spec, in.aspects);
   options.selection.poses = sizing.poses;
   r->key_poses = find_key_poses(r->clip, options);
-  PanelPlan p = plan(spec, &r->key_poses.poses);
-  p.layout = sizing.layout;
   std::vector<KeyPose> by_time = r->key_poses.poses;
   std::stable_sort(by_time.begin(), by_time.end(), [](const KeyPose& a, const KeyPose& b) { return a.frame < b.frame; });
+  const std::vector<int> shows = pose_of_panel(spec, by_time);
+  const PageTemplate& layout = sizing.layout;
   std::vector<int> frames;
   for (const KeyPose& k : by_time) frames.push_back(k.frame);
   const std::vector<TriangleMesh> meshes = pose_frames(in.rig, r->clip.skeleton, r->clip.motion, frames);
@@ -93,19 +97,19 @@ void render_pose_panels(const StyleInputs& in, RenderJobResult* r) {
 
   r->page.width = spec.image.width;
   r->page.height = spec.image.height;
-  r->page.background = p.layout.page.background;
+  r->page.background = layout.page.background;
   r->page.alpha = spec.image.alpha;
-  add_title(p.layout, placement, r->clip.path, spec.style, &r->page);
+  add_title(layout, placement, r->clip.path, spec.style, &r->page);
   std::set<std::tuple<int, int, int>> renders;  // (pose, width, height): what will be rendered
   std::int64_t pixels = 0;
   for (size_t k = 0; k < placement.panels.size(); ++k)
-    if (const int t = p.pose_of_panel[k]; t >= 0 && renders.emplace(t, placement.panels[k].image.width, placement.panels[k].image.height).second)
+    if (const int t = shows[k]; t >= 0 && renders.emplace(t, placement.panels[k].image.width, placement.panels[k].image.height).second)
       pixels += static_cast<std::int64_t>(placement.panels[k].image.width) * placement.panels[k].image.height;
   in.tally.expect(pixels);
   std::map<std::pair<int, int>, std::vector<Camera>> cameras;  // by panel size
   std::map<std::tuple<int, int, int>, size_t> rendered;        // (pose, width, height) -> panel
   for (size_t k = 0; k < placement.panels.size(); ++k) {
-    const int t = p.pose_of_panel[k];
+    const int t = shows[k];
     if (t < 0) continue;
     const PanelPlace& place = placement.panels[k];
     const PageRect rect = page_rect(place.image);
@@ -127,7 +131,7 @@ void render_pose_panels(const StyleInputs& in, RenderJobResult* r) {
       one.image.width = rect.width;
       one.image.height = rect.height;
       StrobeSetup setup;
-  setup.props = in.props;
+      setup.props = in.props;
       setup.camera = shot[static_cast<size_t>(t)];
       setup.floor_height = floor;
       setup.opaque = {true};
@@ -139,7 +143,7 @@ void render_pose_panels(const StyleInputs& in, RenderJobResult* r) {
       panel.report = std::move(picture.report);
       frame = std::move(picture.frame);
     }
-    PagePanel page_panel{rect, std::move(frame), p.layout.border.width, p.layout.border.colour};
+    PagePanel page_panel{rect, std::move(frame), layout.border.width, layout.border.colour};
     r->page.panels.push_back(std::move(page_panel));
     if (spec.trajectory || spec.arrow) {
       PathStyle style;
@@ -152,7 +156,7 @@ void render_pose_panels(const StyleInputs& in, RenderJobResult* r) {
     const KeyPose& pose = by_time[static_cast<size_t>(t)];
     add_caption(place, {r->clip.path, pose.frame, pose.time, pose.rank, static_cast<int>(k) + 1,
                         static_cast<int>(placement.panels.size()), spec.style},
-                p.layout.caption, &r->page);
+                layout.caption, &r->page);
     r->panels.push_back(std::move(panel));
   }
 }

@@ -293,6 +293,7 @@ TEST(Cli, PageStylesWritePngPdfOrSvgAndReportEachPosesPanel) {
   EXPECT_NE(slurp(dir / "strip.svg").find("<svg"), std::string::npos);
   for (const std::string args : {"render " + kWalk + " --style panels --layout no-such -o " + (dir / "x.png").string(),
                                  "render " + kWalk + " --style rows --rows 5 3 -o " + (dir / "x.png").string(),
+                                 "render " + kWalk + " --style rows --rows 20 40 60 -o " + (dir / "x.png").string(),
                                  "render " + kWalk + " --style comic -o " + (dir / "x.png").string()}) {
     const Result bad = run(args);
     EXPECT_EQ(bad.exit_code, 2) << args;
