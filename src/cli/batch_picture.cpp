@@ -1,4 +1,5 @@
 #include "cli/batch_picture.h"
+#include "cli/picture_metadata.h"
 
 #include <algorithm>
 #include <charconv>
@@ -21,12 +22,6 @@ std::string number_text(double v) {
   char buffer[32];
   const auto r = std::to_chars(buffer, buffer + sizeof buffer, v);  // shortest, reads back exactly
   return std::string(buffer, r.ptr);
-}
-
-std::string list_text(const std::vector<int>& v) {
-  std::string s = "[";
-  for (size_t i = 0; i < v.size(); ++i) s.append(i ? ", " : "").append(std::to_string(v[i]));
-  return s + "]";
 }
 
 // The shown poses' file frames sorted by rank (stable: a rank shown in several panels keeps the
@@ -74,24 +69,15 @@ std::string settings_fingerprint(const SceneSpec& s, const AspectOptions& a) {
 PictureFacts render_one(const SceneSpec& scene, const AspectOptions& aspects, const fs::path& out, const std::string& relative,
                         const std::string& settings) {
   const RenderJobResult r = run_render_job(scene, aspects);
-  std::vector<int> frames, ranks;
-  for (const PoseReport& p : r.report.poses) {
-    frames.push_back(p.frame);
-    ranks.push_back(p.rank);
-  }
   // The rate to 0.001: cgspeed's frame time 0.0083333 is meant as 120 fps, not 120.00048.
   const double fps = std::round(r.clip.motion.frame_rate() * 1000.0) / 1000.0;
-  const PictureFacts facts{r.clip.motion.frame_count, fps, by_rank(frames, ranks)};
-  const ImageMetadata metadata = {
-      {"synopsis:clip", relative},  // not the path: the picture does not depend on where the library is
-      {"synopsis:style", r.scene.style},
-      {"synopsis:frames", list_text(frames)},
-      {"synopsis:ranks", list_text(ranks)},
-      {"synopsis:settings", settings},
-      {"synopsis:clip_frames", std::to_string(facts.frames)},
-      {"synopsis:fps", number_text(facts.fps)},
-      {"ImageDescription", fs::path(relative).filename().string() + ": " + std::to_string(frames.size()) +
-                               " key poses, frames " + list_text(frames)}};
+  const PictureFacts facts{r.clip.motion.frame_count, fps, by_rank(pose_values(r.report, &PoseReport::frame), pose_values(r.report, &PoseReport::rank))};
+  // synopsis:clip is the path under the library, so the picture does not depend on where it is.
+  const ImageMetadata metadata =
+      picture_metadata(r, relative,
+                       {{"synopsis:settings", settings},
+                        {"synopsis:clip_frames", std::to_string(facts.frames)},
+                        {"synopsis:fps", number_text(facts.fps)}});
   write_page(out, r.page, metadata);
   return facts;
 }

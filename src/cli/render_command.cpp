@@ -12,6 +12,7 @@
 
 #include "cli/clip_options.h"
 #include "cli/commands.h"
+#include "cli/picture_metadata.h"
 #include "illustrate/render_job.h"
 #include "io/atomic_file.h"
 #include "io/obj_export.h"
@@ -78,13 +79,6 @@ SceneSpec scene_of(const RenderCommand& cmd) {
   if (!cmd.output.empty()) s.output = cmd.output;
   if (!cmd.report.empty()) s.report = cmd.report;
   return s;
-}
-
-// "[a, b, c]" of one field of the shown poses, for image metadata.
-std::string list_text(const StrobeReport& r, int PoseReport::*field) {
-  std::string s = "[";
-  for (const PoseReport& p : r.poses) s.append(s.size() > 1 ? ", " : "").append(std::to_string(p.*field));
-  return s + "]";
 }
 
 nlohmann::json report_json(const RenderJobResult& r, double seconds) {
@@ -154,12 +148,7 @@ void run_render(RenderCommand& cmd) {
     r = run_render_job(scene, cmd.analysis.resolve(), [&bar](double share) { bar.set_done(static_cast<int>(share * 1000.0)); });
   }
 
-  const std::string frames = list_text(r.report, &PoseReport::frame);
-  const ImageMetadata metadata = {{"synopsis:clip", r.clip.path}, {"synopsis:style", r.scene.style},
-                                  {"synopsis:frames", frames}, {"synopsis:ranks", list_text(r.report, &PoseReport::rank)},
-                                  {"ImageDescription", std::filesystem::path(r.clip.path).filename().string() + ": " +
-                                                           std::to_string(r.report.poses.size()) + " key poses, frames " + frames}};
-  write_page(scene.output, r.page, metadata);
+  write_page(scene.output, r.page, picture_metadata(r, r.clip.path));
   if (!cmd.obj.empty()) {
     std::vector<ObjGroup> groups;
     for (size_t k = 0; k < r.panels.size(); ++k) {
@@ -176,7 +165,7 @@ void run_render(RenderCommand& cmd) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!scene.report.empty()) write_file_atomically(scene.report, report_json(r, seconds).dump(2) + "\n");
   std::printf("%s: %s, %zu key poses (frames %s), %dx%d, %d spp, overlap %.3f, %.2f s\n", scene.output.c_str(),
-              r.scene.style.c_str(), r.report.poses.size(), frames.c_str(), r.page.width, r.page.height, r.scene.image.spp,
+              r.scene.style.c_str(), r.report.poses.size(), list_text(pose_values(r.report, &PoseReport::frame)).c_str(), r.page.width, r.page.height, r.scene.image.spp,
               r.report.total_overlap, seconds);
 }
 
