@@ -11,7 +11,6 @@ namespace synopsis {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 
 // The silhouettes of every candidate from one cheap pass. The pass has a fixed width, so what is
 // decided from it does not depend on the size of the final picture.
@@ -75,11 +74,7 @@ std::vector<Eigen::Vector3f> expand(const Probe& p, const std::vector<KeyPose>& 
     for (const Eigen::Vector3f& v : mesh.positions) centre += v;
     centre /= static_cast<float>(mesh.positions.size());
     const float depth = project(camera, centre, p.frame.width, p.frame.height).depth;
-    const float pixel = camera.projection == Camera::Projection::kOrthographic
-                            ? camera.view_height / static_cast<float>(p.frame.height)
-                            : 2.0f * depth * std::tan(camera.vertical_fov * 0.5f * static_cast<float>(kPi / 180.0)) /
-                                  static_cast<float>(p.frame.height);
-    shifts[placed[k]] = right * static_cast<float>(layout.offsets[k].x()) * pixel;
+    shifts[placed[k]] = right * static_cast<float>(layout.offsets[k].x()) * pixel_size(camera, depth, p.frame.height);
   }
   return shifts;
 }

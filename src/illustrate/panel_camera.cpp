@@ -42,10 +42,7 @@ std::vector<Camera> panel_cameras(const Clip& clip, const std::vector<KeyPose>& 
       depth += q.depth;
     }
     depth /= static_cast<float>(meshes[i].positions.size());
-    const float pixel = c.projection == Camera::Projection::kOrthographic
-                            ? c.view_height / kHeight
-                            : 2.0f * depth * std::tan(c.vertical_fov * 0.5f * 3.14159265f / 180.0f) / kHeight;
-    c.eye += (0.5f * (low + high) - 0.5f * static_cast<float>(width)) * pixel * right;
+    c.eye += (0.5f * (low + high) - 0.5f * static_cast<float>(width)) * pixel_size(c, depth, kHeight) * right;
   }
   return cameras;
 }

@@ -96,4 +96,10 @@ ImagePoint project(const Camera& c, const Eigen::Vector3f& point, int width, int
   return {{0.5f * (sx + 1.0f) * static_cast<float>(width), 0.5f * (1.0f - sy) * static_cast<float>(height)}, z};
 }
 
+float pixel_size(const Camera& camera, float depth, int height) {
+  const float span = camera.projection == Camera::Projection::kOrthographic ? camera.view_height
+                                                                            : 2.0f * depth * tan_half_fov(camera);
+  return span / static_cast<float>(height);
+}
+
 }  // namespace synopsis

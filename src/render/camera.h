@@ -76,4 +76,8 @@ struct ImagePoint {
 };
 ImagePoint project(const Camera& camera, const Eigen::Vector3f& point, int width, int height);
 
+// The world length one pixel spans, across the view, in an image `height` pixels high at camera
+// depth `depth` (orthographic: at any depth): how far to move a thing to move its image a pixel.
+float pixel_size(const Camera& camera, float depth, int height);
+
 }  // namespace synopsis

@@ -37,6 +37,16 @@ TEST(Camera, OrthographicProjectsKnownPoints) {
   EXPECT_NEAR(q.depth, 2.0f, 1e-5f);
 }
 
+TEST(Camera, APixelSpansWhatMovesAPointByOnePixel) {
+  const Camera persp = perspective_camera({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 90.0f);
+  EXPECT_NEAR(pixel_size(persp, 5.0f, 100), 0.1f, 1e-6f);  // 2 x 5 x tan 45 over 100 rows
+  const ImagePoint a = project(persp, {0, 0, -5}, 200, 100), b = project(persp, {pixel_size(persp, 5.0f, 100), 0, -5}, 200, 100);
+  EXPECT_NEAR(b.pixel.x() - a.pixel.x(), 1.0f, 1e-4f);
+  const Camera ortho = orthographic_camera({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 4.0f);
+  EXPECT_NEAR(pixel_size(ortho, 1.0f, 200), 0.02f, 1e-7f);
+  EXPECT_EQ(pixel_size(ortho, 1.0f, 200), pixel_size(ortho, 9.0f, 200)) << "orthographic: any depth";
+}
+
 TEST(Camera, RaysGoThroughTheirProjections) {
   for (const Camera& c : {perspective_camera({1, 2, 3}, {-2, 0.5f, -1}, {0, 1, 0}, 35.0f),
                           orthographic_camera({1, 2, 3}, {-2, 0.5f, -1}, {0, 1, 0}, 3.0f)}) {
