@@ -79,7 +79,9 @@ synopsis_stage(pipeline PUBLIC synopsis_embedding synopsis_selection PRIVATE nlo
 synopsis_stage(rig PUBLIC synopsis_motion PRIVATE tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
 synopsis_stage(render PUBLIC synopsis_rig PRIVATE embree)
 synopsis_stage(scene PUBLIC synopsis_motion PRIVATE nlohmann_json::nlohmann_json)
-# The built-in materials are materials/default.txt itself, compiled in.
+# The built-in materials are materials/default.txt itself, compiled in. An edit to it re-runs the
+# configure step, so a build can never test a stale copy.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/materials/default.txt)
 file(READ ${CMAKE_SOURCE_DIR}/materials/default.txt SYNOPSIS_DEFAULT_MATERIALS)
 configure_file(${CMAKE_SOURCE_DIR}/src/scene/default_materials.inc.in ${CMAKE_BINARY_DIR}/generated/default_materials.inc @ONLY)
 target_include_directories(synopsis_scene PRIVATE ${CMAKE_BINARY_DIR}/generated)

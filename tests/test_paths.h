@@ -1,5 +1,5 @@
-// test_paths.h — where tests find the repository's data and the shared development clips, and
-// the small file helpers they share.
+// test_paths.h — where tests find the repository's data (every file a test reads is inside the
+// repository), and the small file helpers they share.
 #pragma once
 
 #include <filesystem>
@@ -12,10 +12,8 @@ namespace synopsis::testing {
 
 inline std::string source_path(const std::string& relative) { return std::string(SYNOPSIS_SOURCE_DIR) + "/" + relative; }
 
-// ../shared/data/mocap beside the repository (present on developer machines and in CI).
-inline std::string shared_mocap(const std::string& name) {
-  return std::string(SYNOPSIS_SOURCE_DIR) + "/../shared/data/mocap/" + name;
-}
+// The bundled CMU test clips, tests/data/mocap (SOURCES.md there says where each came from).
+inline std::string test_mocap(const std::string& name) { return source_path("tests/data/mocap/" + name); }
 
 // A fresh, empty folder for a test's output files; unique per process, so tests can run in parallel.
 inline std::filesystem::path scratch_dir(const std::string& name) {

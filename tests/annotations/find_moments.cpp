@@ -182,7 +182,7 @@ nlohmann::json merge_close(const nlohmann::json& moments, double gap) {
 }  // namespace
 
 int main() {
-  const std::string mocap = SYNOPSIS_SOURCE_DIR "/../shared/data/mocap/";
+  const std::string mocap = SYNOPSIS_SOURCE_DIR "/tests/data/mocap/";
   struct Entry {
     const char* file;
     const char* split;
@@ -206,7 +206,7 @@ int main() {
     const nlohmann::json moments = kind == "jump" ? jumps(t) : kind == "cartwheel" ? cartwheels(t)
                                  : kind == "walk" ? strides(t) : turns(t);
     const nlohmann::json merged = merge_close(moments, 0.1);
-    doc["clips"].push_back({{"clip", std::string("../../../shared/data/mocap/") + e.file},
+    doc["clips"].push_back({{"clip", std::string("../data/mocap/") + e.file},
                             {"split", e.split},
                             {"rule", kind},
                             {"moments", merged}});

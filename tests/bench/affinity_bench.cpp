@@ -49,7 +49,7 @@ const Aspects& synthetic_aspects() {
 }
 
 const Clip& real_clip() {
-  static const Clip clip = load_clip(SYNOPSIS_SOURCE_DIR "/../shared/data/mocap/cmu_01_01_playground_forward_jumps.bvh");
+  static const Clip clip = load_clip(SYNOPSIS_SOURCE_DIR "/tests/data/mocap/cmu_01_01_playground_forward_jumps.bvh");
   return clip;
 }
 

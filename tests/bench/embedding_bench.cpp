@@ -25,7 +25,7 @@ namespace synopsis {
 namespace {
 
 constexpr int kFrames = 2000;
-const std::string kMocap = SYNOPSIS_SOURCE_DIR "/../shared/data/mocap/";
+const std::string kMocap = SYNOPSIS_SOURCE_DIR "/tests/data/mocap/";
 
 Aspects two_thousand_frames() {
   const Clip clip = load_clip(kMocap + "cmu_01_01_playground_forward_jumps.bvh");

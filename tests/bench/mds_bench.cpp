@@ -30,7 +30,7 @@ constexpr int kDims = 6;
 
 const std::array<Eigen::MatrixXf, kAspectCount>& real_matrices() {
   static const std::array<Eigen::MatrixXf, kAspectCount> matrices = [] {
-    const Clip clip = load_clip(SYNOPSIS_SOURCE_DIR "/../shared/data/mocap/cmu_01_01_playground_forward_jumps.bvh");
+    const Clip clip = load_clip(SYNOPSIS_SOURCE_DIR "/tests/data/mocap/cmu_01_01_playground_forward_jumps.bvh");
     AspectOptions options;
     options.analysis_rate = clip.motion.frame_rate() * kFrames / (clip.motion.frame_count - 1);
     return affinity_matrices(compute_aspects(clip.skeleton, clip.motion, options));

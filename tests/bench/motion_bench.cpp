@@ -8,7 +8,7 @@
 namespace synopsis {
 namespace {
 
-const std::string kMocap = SYNOPSIS_SOURCE_DIR "/../shared/data/mocap/";
+const std::string kMocap = SYNOPSIS_SOURCE_DIR "/tests/data/mocap/";
 
 void BM_LoadBvh_cmu_01_03(benchmark::State& state) {
   for (auto _ : state) {

@@ -40,9 +40,9 @@ fs::path make_library(const std::string& name) {
   const fs::path lib = testing::scratch_dir(name) / "library";
   fs::create_directories(lib / "acrobatics");
   fs::create_directories(lib / "skeletons");
-  fs::copy_file(testing::shared_mocap("cmu_49_08_cartwheels.bvh"), lib / "acrobatics" / "cmu_49_08_cartwheels.bvh");
-  fs::copy_file(testing::shared_mocap("cmu_02_01_walk.bvh"), lib / "cmu_02_01_walk.bvh");
-  fs::copy_file(testing::shared_mocap("cmu_131.asf"), lib / "skeletons" / "cmu_131.asf");  // not a clip
+  fs::copy_file(testing::test_mocap("cmu_49_08_cartwheels.bvh"), lib / "acrobatics" / "cmu_49_08_cartwheels.bvh");
+  fs::copy_file(testing::test_mocap("cmu_02_01_walk.bvh"), lib / "cmu_02_01_walk.bvh");
+  fs::copy_file(testing::test_mocap("cmu_131.asf"), lib / "skeletons" / "cmu_131.asf");  // not a clip
   std::ofstream(lib / "broken.bvh") << "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n";
   return lib;
 }
@@ -215,8 +215,8 @@ TEST(Batch, HasHelpAndVersion) {
 TEST(Batch, BadArgumentsExitTwoWithOneLine) {
   const fs::path dir = testing::scratch_dir("batch_bad");
   fs::create_directories(dir / "empty");
-  fs::copy_file(testing::shared_mocap("cmu_131.asf"), dir / "empty" / "cmu_131.asf");  // an .asf alone is no clip
-  const std::string lib = testing::shared_mocap("");
+  fs::copy_file(testing::test_mocap("cmu_131.asf"), dir / "empty" / "cmu_131.asf");  // an .asf alone is no clip
+  const std::string lib = testing::test_mocap("");
   for (const std::string args :
        {"batch " + lib + " -o " + (dir / "o").string() + " --shard 0/2", "batch " + lib + " -o " + (dir / "o").string() + " --shard 3/2",
         "batch " + lib + " -o " + (dir / "o").string() + " --shard x", "batch " + lib + " -o " + (dir / "o").string() + " --shard 1/2/3",

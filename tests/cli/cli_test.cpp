@@ -25,8 +25,8 @@ using testing::slurp;
 Result run(const std::string& args) { return testing::run_synopsis(args, "cli_run"); }
 int lines(const std::string& s) { return testing::line_count(s); }
 
-const std::string kWalk = testing::shared_mocap("cmu_02_01_walk.bvh");
-const std::string kAmc = testing::shared_mocap("cmu_131_04_start_hop_stop.amc");
+const std::string kWalk = testing::test_mocap("cmu_02_01_walk.bvh");
+const std::string kAmc = testing::test_mocap("cmu_131_04_start_hop_stop.amc");
 
 TEST(Cli, HelpAndVersionOnEveryCommand) {
   for (const std::string sub : {"", "info ", "aspects ", "select ", "eval ", "render ", "batch "}) {

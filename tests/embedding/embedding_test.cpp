@@ -144,7 +144,7 @@ TEST(Embed, RmdsIsInvariantToAMonotoneTransformationOfTheDistances) {
 
 const Aspects& real_clip() {
   static const Aspects aspects = [] {
-    const Clip clip = load_clip(testing::shared_mocap("cmu_49_08_cartwheels.bvh"));
+    const Clip clip = load_clip(testing::test_mocap("cmu_49_08_cartwheels.bvh"));
     return compute_aspects(clip.skeleton, clip.motion);
   }();
   return aspects;

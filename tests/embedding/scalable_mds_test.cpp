@@ -159,7 +159,7 @@ TEST(ScalableMds, DeterministicForASeedWhateverTheThreadCount) {
 // The documented factor: on a real clip, the scalable scheme's stress over all pairs is within
 // 15% of exact SMACOF's (measured about 5%; tests/bench/embedding_bench.cpp at 2,000 frames).
 TEST(ScalableMds, FullStressIsWithinFifteenPercentOfExactSmacof) {
-  const Clip clip = load_clip(testing::shared_mocap("cmu_01_03_playground_climb_hang_swing.bvh"));
+  const Clip clip = load_clip(testing::test_mocap("cmu_01_03_playground_climb_hang_swing.bvh"));
   AspectOptions rate;
   rate.analysis_rate = clip.motion.frame_rate() * 600 / (clip.motion.frame_count - 1);
   const Aspects aspects = compute_aspects(clip.skeleton, clip.motion, rate);

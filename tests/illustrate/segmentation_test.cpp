@@ -223,7 +223,7 @@ TEST(Segmentation, MinSecondsIsRespectedAndMaxSegmentsCaps) {
 TEST(Segmentation, RealClipsThatGoStraightOrStayInPlaceAreOnePanel) {
   for (const char* name : {"cmu_02_01_walk.bvh", "cmu_49_03_jump_up_down_hop_one_foot.bvh", "cmu_55_01_dance_whirl.bvh",
                            "cmu_93_06_lindy_hop_dance.bvh", "cmu_49_08_cartwheels.bvh", "cmu_131_04_start_hop_stop.bvh"}) {
-    const Clip clip = load_clip(testing::shared_mocap(name));
+    const Clip clip = load_clip(testing::test_mocap(name));
     SegmentationDetails d;
     const std::vector<ClipSegment> s = segment_clip(clip, {}, &d);
     EXPECT_EQ(s.size(), 1u) << name;
@@ -231,8 +231,8 @@ TEST(Segmentation, RealClipsThatGoStraightOrStayInPlaceAreOnePanel) {
     EXPECT_EQ(d.first_frame, 1) << name;  // cgspeed's T-pose in frame 0
   }
   SegmentationDetails walk, jumps;
-  segment_clip(load_clip(testing::shared_mocap("cmu_02_01_walk.bvh")), {}, &walk);
-  segment_clip(load_clip(testing::shared_mocap("cmu_49_03_jump_up_down_hop_one_foot.bvh")), {}, &jumps);
+  segment_clip(load_clip(testing::test_mocap("cmu_02_01_walk.bvh")), {}, &walk);
+  segment_clip(load_clip(testing::test_mocap("cmu_49_03_jump_up_down_hop_one_foot.bvh")), {}, &jumps);
   EXPECT_TRUE(walk.travels);  // travels, but straight: no turn anywhere near 60 degrees
   for (const double turn : walk.turn) EXPECT_LT(turn, 20.0);
   EXPECT_FALSE(jumps.travels);  // 0.35 body heights across
@@ -243,7 +243,7 @@ TEST(Segmentation, TheWindingWalkIsCutWhereItChangesDirection) {
   // CMU 09_12: forward along +z bending into a U-turn (3.5-5.3 s, the heading crosses 90 degrees
   // at 4.3 s), back along -z, a sharp turn at 7.2-8.0 s (the speed halves), forward again,
   // slowing to a stand at 11.2 s, then walking backwards along -z to the end.
-  const Clip clip = load_clip(testing::shared_mocap("cmu_09_12_navigate_walk_forward_backward_sideways.bvh"));
+  const Clip clip = load_clip(testing::test_mocap("cmu_09_12_navigate_walk_forward_backward_sideways.bvh"));
   SegmentationDetails d;
   const std::vector<ClipSegment> s = segment_clip(clip, {}, &d);
   expect_valid(clip, s, {}, "09_12");
@@ -285,7 +285,7 @@ TEST(Segmentation, TheWindingWalkIsCutWhereItChangesDirection) {
 TEST(Segmentation, ForwardJumpsThereAndBackAreCutAtTheReversals) {
   // CMU 01_01: jumps along +z until 7.5 s, shuffles on the spot until 10.3 s, jumps back along -z
   // until 17.5 s, stands at 18 s and jumps along +z again.
-  const Clip clip = load_clip(testing::shared_mocap("cmu_01_01_playground_forward_jumps.bvh"));
+  const Clip clip = load_clip(testing::test_mocap("cmu_01_01_playground_forward_jumps.bvh"));
   const std::vector<ClipSegment> s = segment_clip(clip);
   expect_valid(clip, s, {}, "01_01");
   ASSERT_EQ(s.size(), 3u);
@@ -298,7 +298,7 @@ TEST(Segmentation, ForwardJumpsThereAndBackAreCutAtTheReversals) {
 TEST(Segmentation, SegmentsCoverEveryFrameOnceOnEveryClip) {
   std::vector<Clip> clips = {l_shape(), forward_stop_backward(), zigzag(8), zigzag(2)};
   for (const char* name : {"cmu_01_03_playground_climb_hang_swing.bvh", "cmu_09_12_navigate_walk_forward_backward_sideways.bvh"})
-    clips.push_back(load_clip(testing::shared_mocap(name)));
+    clips.push_back(load_clip(testing::test_mocap(name)));
   for (const int max_segments : {1, 2, 4, 10})
     for (const double min_seconds : {0.5, 2.0, 5.0})
       for (const Clip& clip : clips) {
@@ -315,7 +315,7 @@ TEST(Segmentation, SegmentsCoverEveryFrameOnceOnEveryClip) {
 }
 
 TEST(SegmentationSubClip, RoundTripsTheFrames) {
-  const Clip clip = load_clip(testing::shared_mocap("cmu_09_12_navigate_walk_forward_backward_sideways.bvh"));
+  const Clip clip = load_clip(testing::test_mocap("cmu_09_12_navigate_walk_forward_backward_sideways.bvh"));
   const std::vector<ClipSegment> segments = segment_clip(clip);
   ASSERT_GT(segments.size(), 1u);
   int frames = 0;

@@ -391,9 +391,9 @@ TEST(AsfAmc, UnreadableFiles) {
 class AsfAmcVsBvh : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    asf_ = new AsfAmcData(read_asf_amc(testing::shared_mocap("cmu_131.asf"),
-                                       testing::shared_mocap("cmu_131_04_start_hop_stop.amc")));
-    bvh_ = new BvhData(read_bvh(testing::shared_mocap("cmu_131_04_start_hop_stop.bvh")));
+    asf_ = new AsfAmcData(read_asf_amc(testing::test_mocap("cmu_131.asf"),
+                                       testing::test_mocap("cmu_131_04_start_hop_stop.amc")));
+    bvh_ = new BvhData(read_bvh(testing::test_mocap("cmu_131_04_start_hop_stop.bvh")));
   }
   static void TearDownTestSuite() {
     delete asf_;

@@ -326,7 +326,7 @@ TEST(BvhErrors, TooManyJointsIsRefusedWithoutRecursion) {
 // --- the real cgspeed file ---
 
 TEST(BvhRealFile, CmuWalk) {
-  const BvhData data = read_bvh(testing::shared_mocap("cmu_02_01_walk.bvh"));
+  const BvhData data = read_bvh(testing::test_mocap("cmu_02_01_walk.bvh"));
   const std::vector<std::string> names = {
       "Hips",         "LHipJoint",      "LeftUpLeg",      "LeftLeg",         "LeftFoot",
       "LeftToeBase",  "RHipJoint",      "RightUpLeg",     "RightLeg",        "RightFoot",
@@ -368,11 +368,11 @@ TEST(BvhRealFile, EveryDevelopmentClipLoads) {
       {"cmu_02_01_walk.bvh", 344},
   };
   for (const auto& [name, frames] : clips) {
-    const BvhData data = read_bvh(testing::shared_mocap(name));
+    const BvhData data = read_bvh(testing::test_mocap(name));
     EXPECT_EQ(data.skeleton.joint_count(), 31) << name;
     EXPECT_EQ(data.motion.frame_count, frames) << name;
   }
-  EXPECT_EQ(read_bvh(testing::shared_mocap("cmu_01_03_playground_climb_hang_swing.bvh")).skeleton.names[22],
+  EXPECT_EQ(read_bvh(testing::test_mocap("cmu_01_03_playground_climb_hang_swing.bvh")).skeleton.names[22],
             "LFingers");
 }
 
@@ -382,7 +382,7 @@ TEST(BvhRealFile, AgreesWithThreeJs) {
   std::ifstream in(testing::source_path("tests/data/reference/threejs_cmu_02_01_walk.json"));
   ASSERT_TRUE(in) << "missing reference fixture";
   const nlohmann::json reference = nlohmann::json::parse(in);
-  const BvhData data = read_bvh(testing::shared_mocap(reference.at("source").get<std::string>()));
+  const BvhData data = read_bvh(testing::test_mocap(reference.at("source").get<std::string>()));
   EXPECT_EQ(reference.at("joint_names").get<std::vector<std::string>>(), data.skeleton.names);
   ASSERT_EQ(reference.at("frames").size(), 3u);
   for (const auto& [frame, expected] : reference.at("frames").items()) {

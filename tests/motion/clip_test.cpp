@@ -154,7 +154,7 @@ TEST(Clip, AnAsfGivenForABvhIsRefused) {
 }
 
 TEST(Clip, LoadsTheSharedCmuAmc) {
-  const Clip clip = load_clip(testing::shared_mocap("cmu_131_04_start_hop_stop.amc"));
+  const Clip clip = load_clip(testing::test_mocap("cmu_131_04_start_hop_stop.amc"));
   EXPECT_EQ(fs::path(clip.skeleton_path).filename(), "cmu_131.asf");
   EXPECT_EQ(clip.skeleton.joint_count(), 31);
   EXPECT_EQ(clip.motion.frame_count, 1086);

@@ -112,7 +112,7 @@ TEST(ReferenceFrame, RootDisplacementCounts) {
 // and nothing must be detected.
 TEST(ReferenceFrame, EveryDevelopmentClip) {
   int clips = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(testing::shared_mocap(""))) {
+  for (const auto& entry : std::filesystem::directory_iterator(testing::test_mocap(""))) {
     if (entry.path().extension() != ".bvh") continue;
     ++clips;
     const BvhData data = read_bvh(entry.path().string());

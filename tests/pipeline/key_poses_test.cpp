@@ -12,7 +12,7 @@ namespace synopsis {
 namespace {
 
 const Clip& walk() {
-  static const Clip clip = load_clip(testing::shared_mocap("cmu_02_01_walk.bvh"));
+  static const Clip clip = load_clip(testing::test_mocap("cmu_02_01_walk.bvh"));
   return clip;
 }
 

@@ -32,7 +32,7 @@ int shared_picks(const KeyPoseResult& a, const KeyPoseResult& b, int tolerance) 
 TEST(RankingStability, RestartsThatReachTheSameMinimumPickTheSamePoses) {
   int same_minimum = 0;
   for (const char* name : {"cmu_131_04_start_hop_stop.bvh", "cmu_49_03_jump_up_down_hop_one_foot.bvh", "cmu_02_01_walk.bvh"}) {
-    const Clip clip = load_clip(testing::shared_mocap(name));
+    const Clip clip = load_clip(testing::test_mocap(name));
     KeyPoseOptions o;
     o.selection.poses = 10;
     o.embedding.tolerance = 1e-5;
@@ -54,7 +54,7 @@ TEST(RankingStability, RestartsThatReachTheSameMinimumPickTheSamePoses) {
 }
 
 TEST(RankingStability, ARestartSeedIsReproducible) {
-  const Clip clip = load_clip(testing::shared_mocap("cmu_02_01_walk.bvh"));
+  const Clip clip = load_clip(testing::test_mocap("cmu_02_01_walk.bvh"));
   KeyPoseOptions o;
   o.selection.poses = 5;
   o.embedding.restart_seed = 7;

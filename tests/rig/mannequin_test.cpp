@@ -79,7 +79,7 @@ void expect_sane(const TriangleMesh& mesh, const std::string& what) {
 
 std::vector<std::string> every_clip() {
   std::vector<std::string> clips;
-  for (const auto& e : fs::directory_iterator(testing::shared_mocap("")))
+  for (const auto& e : fs::directory_iterator(testing::test_mocap("")))
     if (e.path().extension() == ".bvh" || e.path().extension() == ".amc") clips.push_back(e.path().string());
   std::sort(clips.begin(), clips.end());
   return clips;
@@ -134,7 +134,7 @@ TEST(Mannequin, FitsEveryDevelopmentClip) {
 }
 
 TEST(Mannequin, BlendsWeightsAcrossJoints) {
-  const Clip clip = load_clip(testing::shared_mocap("cmu_49_03_jump_up_down_hop_one_foot.bvh"));
+  const Clip clip = load_clip(testing::test_mocap("cmu_49_03_jump_up_down_hop_one_foot.bvh"));
   const Rig rig = make_mannequin(clip.skeleton);
   const int thigh = clip.skeleton.find("LeftUpLeg"), shin = clip.skeleton.find("LeftLeg");
   int shared = 0, most = 0;
@@ -156,7 +156,7 @@ TEST(Mannequin, BlendsWeightsAcrossJoints) {
 // Points on a shell around a bent joint, inside the ball both limb segments end in, are still
 // inside the body: bending opens no gap.
 TEST(Mannequin, BentJointsStayClosed) {
-  const Clip clip = load_clip(testing::shared_mocap("cmu_49_03_jump_up_down_hop_one_foot.bvh"));
+  const Clip clip = load_clip(testing::test_mocap("cmu_49_03_jump_up_down_hop_one_foot.bvh"));
   const Skeleton& s = clip.skeleton;
   const Rig rig = make_mannequin(s);
   const double height = joint_box(rest_pose(s)).high.y() - joint_box(rest_pose(s)).low.y();
@@ -199,7 +199,7 @@ TEST(Mannequin, ZeroLengthBonesMakeNoGarbage) {
 }
 
 TEST(Mannequin, OptionsScaleDetailAndGirth) {
-  const Clip clip = load_clip(testing::shared_mocap("cmu_02_01_walk.bvh"));
+  const Clip clip = load_clip(testing::test_mocap("cmu_02_01_walk.bvh"));
   const Rig normal = make_mannequin(clip.skeleton);
   const Rig fine = make_mannequin(clip.skeleton, {.detail = 2.0});
   const Rig thick = make_mannequin(clip.skeleton, {.girth = 1.3});

@@ -32,7 +32,7 @@ struct Bound {
 const Bound& bound() {
   static const Bound b = [] {
     Bound out;
-    out.clip = load_clip(testing::shared_mocap("cmu_49_03_jump_up_down_hop_one_foot.bvh"));
+    out.clip = load_clip(testing::test_mocap("cmu_49_03_jump_up_down_hop_one_foot.bvh"));
     out.rig = bind_obj_mesh(mesh_file(), out.clip.skeleton, {map_file()}, &out.report);
     const WorldPose rest = rest_pose(out.clip.skeleton);
     double low = 1e300, high = -1e300;
@@ -209,7 +209,7 @@ class BadObjInput : public ::testing::Test {
     std::ifstream in(map_file());
     map_ = nlohmann::json::parse(in);
     map_["reference_points"] = points_file().string();
-    skeleton_ = load_clip(testing::shared_mocap("cmu_02_01_walk.bvh")).skeleton;
+    skeleton_ = load_clip(testing::test_mocap("cmu_02_01_walk.bvh")).skeleton;
   }
   fs::path write_map() {
     const fs::path p = dir_ / "map.json";

@@ -3,7 +3,7 @@
 //
 //   npm install --prefix /tmp/threejs three@0.187.0
 //   node tests/data/reference/threejs_bvh_positions.mjs /tmp/threejs/node_modules/three \
-//       ../shared/data/mocap/cmu_02_01_walk.bvh 1,100,343 tests/data/reference/threejs_cmu_02_01_walk.json
+//       tests/data/mocap/cmu_02_01_walk.bvh 1,100,343 tests/data/reference/threejs_cmu_02_01_walk.json
 //
 // The poses are applied straight from the clip's keyframes (keyframe i = file frame i), without the
 // animation mixer, so no interpolation is involved. three.js keeps keyframes as 32-bit floats.
