@@ -68,17 +68,17 @@ function(synopsis_stage stage)
   endif()
 endfunction()
 
-synopsis_stage(util PUBLIC Threads::Threads)
+synopsis_stage(util PUBLIC Threads::Threads Eigen3::Eigen nlohmann_json::nlohmann_json)
 synopsis_stage(motion PUBLIC synopsis_util Eigen3::Eigen)
-synopsis_stage(aspects PUBLIC synopsis_motion PRIVATE nlohmann_json::nlohmann_json)
+synopsis_stage(aspects PUBLIC synopsis_motion)
 synopsis_stage(affinity PUBLIC synopsis_aspects)
 synopsis_stage(embedding PUBLIC synopsis_affinity)
 synopsis_stage(selection PUBLIC synopsis_util Eigen3::Eigen)
 
-synopsis_stage(pipeline PUBLIC synopsis_embedding synopsis_selection PRIVATE nlohmann_json::nlohmann_json)
-synopsis_stage(rig PUBLIC synopsis_motion PRIVATE tinyobjloader::tinyobjloader nlohmann_json::nlohmann_json)
+synopsis_stage(pipeline PUBLIC synopsis_embedding synopsis_selection)
+synopsis_stage(rig PUBLIC synopsis_motion PRIVATE tinyobjloader::tinyobjloader)
 synopsis_stage(render PUBLIC synopsis_rig PRIVATE embree)
-synopsis_stage(scene PUBLIC synopsis_motion PRIVATE nlohmann_json::nlohmann_json)
+synopsis_stage(scene PUBLIC synopsis_util)
 # The built-in materials are materials/default.txt itself, compiled in. An edit to it re-runs the
 # configure step, so a build can never test a stale copy.
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/materials/default.txt)

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <nlohmann/json.hpp>
 
 #include "util/error.h"
+#include "util/json_reader.h"
+#include "util/text_scanner.h"
 
 namespace synopsis {
 
@@ -23,37 +23,30 @@ bool JointWeightOverrides::empty() const {
   return all.empty() && std::all_of(per_aspect.begin(), per_aspect.end(), [](const auto& m) { return m.empty(); });
 }
 
-static double weight_value(const nlohmann::json& value, const std::string& path, const std::string& key) {
-  if (!value.is_number() || !std::isfinite(value.get<double>()) || value.get<double>() < 0)
-    throw InputError(path, 0, 0, "weight of '" + key + "': expected a finite number >= 0");
-  return value.get<double>();
+JointWeightOverrides parse_joint_weight_overrides(const std::string& file, const std::string& text) {
+  const JsonReader reader(file, text);
+  const JsonObject root = reader.root();
+  // A weight given as null would otherwise read as absent and be dropped without a word.
+  const auto weight = [](const JsonObject& o, const std::string& joint) {
+    if (!o.has(joint)) o.fail(joint, "a weight (a number in [0, 1000000])");
+    return o.number(joint, 0.0, 0.0, 1e6);
+  };
+  JointWeightOverrides out;
+  for (const std::string& key : root.keys()) {
+    if (!root.is_object(key)) {
+      out.all[key] = weight(root, key);
+      continue;
+    }
+    const auto kind = std::find_if(kAllAspects.begin(), kAllAspects.end(), [&](AspectKind k) { return key == aspect_name(k); });
+    if (kind == kAllAspects.end()) root.fail(key, "a joint weight, or an object named positions, angles, velocities or angular_speeds");
+    const JsonObject aspect = root.object(key);
+    for (const std::string& joint : aspect.keys()) out.per_aspect[static_cast<int>(*kind)][joint] = weight(aspect, joint);
+  }
+  return out;
 }
 
 JointWeightOverrides read_joint_weight_overrides(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, 0, "cannot open the joint weights file");
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path, 0, 0, std::string("not valid JSON: ") + e.what());
-  }
-  if (!doc.is_object()) throw InputError(path, 0, 0, "expected a JSON object of joint name -> weight");
-  JointWeightOverrides out;
-  for (const auto& [key, value] : doc.items()) {
-    if (value.is_object()) {
-      const auto kind = std::find_if(kAllAspects.begin(), kAllAspects.end(),
-                                     [&](AspectKind k) { return key == aspect_name(k); });
-      if (kind == kAllAspects.end())
-        throw InputError(path, 0, 0, "'" + key + "': expected a joint weight or one of positions, angles, "
-                                     "velocities, angular_speeds");
-      for (const auto& [joint, w] : value.items())
-        out.per_aspect[static_cast<int>(*kind)][joint] = weight_value(w, path, joint);
-    } else {
-      out.all[key] = weight_value(value, path, key);
-    }
-  }
-  return out;
+  return parse_joint_weight_overrides(path, read_text_file(path, Limit::kSettingsBytes));
 }
 
 // reach[j]: the longest chain of bones (and end-site offsets) below joint j. Children follow their

@@ -266,9 +266,9 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--shard", state->shard,
                   "Take only shard I of N (e.g. 2/8): the clips whose path hashes to it, for spreading a library over machines");
   cmd->add_flag("--force", state->force, "Render every clip, even those whose picture is up to date");
-  cmd->add_option("--width", state->width, "Picture width in pixels (with --height)")->check(CLI::Range(8, 16384));
-  cmd->add_option("--height", state->height, "Picture height in pixels (with --width)")->check(CLI::Range(8, 16384));
-  cmd->add_option("--spp", state->spp, "Samples per pixel")->check(CLI::Range(1, 4096));
+  cmd->add_option("--width", state->width, "Picture width in pixels (with --height)")->check(up_to_limit(8, Limit::kImageSide));
+  cmd->add_option("--height", state->height, "Picture height in pixels (with --width)")->check(up_to_limit(8, Limit::kImageSide));
+  cmd->add_option("--spp", state->spp, "Samples per pixel")->check(up_to_limit(1, Limit::kSpp));
   cmd->add_option("--poses", state->poses, "Number of key poses (default 7)")->check(CLI::Range(1, 64));
   cmd->add_option("--seed", state->seed, "Sampling seed")->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads", state->threads, "Worker threads in all (0 = all cores), shared by the jobs; the output does not depend on it")

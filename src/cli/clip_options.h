@@ -6,8 +6,16 @@
 
 #include "aspects/aspects.h"
 #include "motion/clip.h"
+#include "util/limits.h"
 
 namespace synopsis::cli {
+
+// A whole number from `low` up to the limit in force (util/limits.h), refused with the limit's
+// name: "--spp: 1000000000 is more than 4096 (SYNOPSIS_MAX_SPP raises it)".
+CLI::Validator up_to_limit(int low, Limit which);
+
+// A length scale as scene files allow it: [1e-6, 1e6].
+extern const CLI::Range kScaleRange;
 
 struct ClipOptions {
   std::string path;

@@ -191,16 +191,16 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--segments", state->segments, "segments: at most this many views (default 4)")->check(CLI::Range(1, 16));
   cmd->add_flag("--trajectory", state->trajectory, "Draw the root's path on the floor, in front of the figures");
   cmd->add_flag("--arrow", state->arrow, "Draw an arrow the way the action goes");
-  cmd->add_option("--width", state->width, "Image width in pixels")->check(CLI::Range(8, 16384));
-  cmd->add_option("--height", state->height, "Image height in pixels")->check(CLI::Range(8, 16384));
-  cmd->add_option("--spp", state->spp, "Samples per pixel")->check(CLI::Range(1, 4096));
+  cmd->add_option("--width", state->width, "Image width in pixels")->check(up_to_limit(8, Limit::kImageSide));
+  cmd->add_option("--height", state->height, "Image height in pixels")->check(up_to_limit(8, Limit::kImageSide));
+  cmd->add_option("--spp", state->spp, "Samples per pixel")->check(up_to_limit(1, Limit::kSpp));
   cmd->add_option("--seed", state->seed, "Sampling seed")->check(CLI::NonNegativeNumber);
   cmd->add_option("--mesh", state->rig_mesh, "A character mesh (.obj) to bind instead of the mannequin; needs --rig-map");
   cmd->add_option("--rig-map", state->rig_map, "The joint map binding --mesh (e.g. scenes/rigs/makehuman_cmu.json)");
   cmd->add_flag("--no-outline", state->no_outline, "No ink lines");
   cmd->add_flag("--alpha", state->alpha, "PNG with a transparent background");
   cmd->add_option("--asf", state->asf, "Skeleton (.asf) for an .amc clip, if not found beside it");
-  cmd->add_option("--scale", state->scale, "Multiply every length of the clip by this factor")->check(CLI::PositiveNumber);
+  cmd->add_option("--scale", state->scale, "Multiply every length of the clip by this factor")->check(kScaleRange);
   cmd->add_option("--threads", state->threads, "Worker threads (0 = all cores); the output does not depend on it")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

@@ -10,6 +10,7 @@
 #include "illustrate/styles.h"
 #include "scene/layout_file.h"
 #include "util/error.h"
+#include "util/limits.h"
 
 namespace synopsis {
 
@@ -34,9 +35,9 @@ PanelTemplate panel_template(const SceneSpec& spec) {
     p.layout.caption.text = "#{rank} \u00b7 {time} s";
   } else {
     p.poses = spec.rows.back();
-    if (static_cast<int>(spec.rows.size()) * p.poses > kMaxLayoutPanels)
+    if (static_cast<std::int64_t>(spec.rows.size()) * p.poses > limit(Limit::kPanels))
       throw InputError("rows: " + std::to_string(spec.rows.size()) + " rows of " + std::to_string(p.poses) +
-                       " columns are more than the " + std::to_string(kMaxLayoutPanels) + " panels a page holds");
+                       " columns are too many panels: " + over_limit(Limit::kPanels));
     p.layout = grid_template(static_cast<int>(spec.rows.size()), p.poses);
     p.layout.caption.text = "#{rank}";
   }

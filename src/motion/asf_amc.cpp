@@ -5,22 +5,20 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numbers>
 #include <vector>
 
-#include "motion/bvh.h"  // kMaxJoints: the same cap for every format
-#include "motion/text_scanner.h"
+#include "util/text_scanner.h"
 #include "util/error.h"
+#include "util/limits.h"
 
 namespace synopsis {
 namespace {
 
 // Far beyond any capture (a CMU unit is ~5.6 cm), small enough that no later product overflows.
 constexpr double kMaxMagnitude = 1e6;
-// frames × joints. A frame line can be a few bytes while every joint costs 56 bytes a frame, so
-// the file size alone does not bound memory.
-constexpr size_t kMaxSamples = size_t{1} << 24;
 
 struct Dof {
   bool translation = false;
@@ -265,8 +263,8 @@ class AsfParser {
   void parse_bonedata() {
     while (!section_ends()) {
       const Token begin = in_.expect("begin");
-      if (bones_.size() >= static_cast<size_t>(kMaxJoints))
-        in_.fail(begin, "more than " + std::to_string(kMaxJoints - 1) + " bones");
+      if (bones_.size() >= static_cast<size_t>(int_limit(Limit::kJoints)))
+        in_.fail(begin, "too many bones (with the root): " + over_limit(Limit::kJoints));
       Bone bone;
       bone.line = begin.line;
       bool has_direction = false, has_length = false, has_axis = false;
@@ -354,12 +352,16 @@ class AsfParser {
 
   // Every bone has at most one parent and the root none, so the walk visits a tree: no bone twice.
   std::vector<int> joint_order() const {
-    std::vector<int> order, stack = {0};
+    std::vector<int> order;
+    std::vector<std::pair<int, size_t>> stack = {{0, 0}};  // bone, depth below the root
     while (!stack.empty()) {
-      const int b = stack.back();
+      const auto [b, depth] = stack.back();
       stack.pop_back();
+      if (depth > static_cast<size_t>(limit(Limit::kDepth)))
+        throw InputError(in_.file(), hierarchy_line_, 0, "bone '" + bones_[b].name + "' is " + std::to_string(depth) +
+                                                             " levels below the root: " + over_limit(Limit::kDepth));
       order.push_back(b);
-      stack.insert(stack.end(), bones_[b].children.rbegin(), bones_[b].children.rend());
+      for (auto c = bones_[b].children.rbegin(); c != bones_[b].children.rend(); ++c) stack.emplace_back(*c, depth + 1);
     }
     if (order.size() == bones_.size()) return order;
     std::vector<bool> reached(bones_.size());
@@ -394,7 +396,7 @@ class AmcParser {
  public:
   AmcParser(std::string_view text, const std::string& file, const std::string& asf_file,
             const std::vector<JointChannels>& joints, double angle_scale, double scale)
-      : in_(file, text), asf_file_(asf_file), joints_(joints), angle_scale_(angle_scale), scale_(scale) {
+      : in_(file, text), text_(text), asf_file_(asf_file), joints_(joints), angle_scale_(angle_scale), scale_(scale) {
     for (size_t j = 0; j < joints.size(); ++j) {
       index_.emplace(joints[j].name, static_cast<int>(j));
       value_count_ += joints[j].dofs.size();
@@ -403,6 +405,7 @@ class AmcParser {
 
   Motion parse() {
     parse_header();
+    check_frame_count();
     std::vector<double> values(value_count_);
     std::vector<long> seen(joints_.size(), 0);  // the last frame that had a line for the joint
     long frame = 0;
@@ -441,6 +444,24 @@ class AmcParser {
     }
   }
 
+  // A frame can be a few bytes of text while every joint costs 56 bytes a frame, so the file size
+  // alone does not bound memory. The lines that start with a digit are the frames (or errors
+  // the parse will find): counting them first refuses an endless clip before anything is stored.
+  void check_frame_count() const {
+    std::int64_t frames = 0;
+    bool line_start = true;
+    for (const char c : text_) {
+      if (line_start && std::isdigit(static_cast<unsigned char>(c))) ++frames;
+      if (c == '\n') line_start = true;
+      else if (c != ' ' && c != '\t') line_start = false;
+    }
+    const std::int64_t poses = frames * static_cast<std::int64_t>(joints_.size());
+    if (poses > limit(Limit::kJointPoses))
+      throw InputError(in_.file(), 0, 0, "too many frames: " + std::to_string(frames) + " frames of " +
+                                             std::to_string(joints_.size()) + " joints are " + std::to_string(poses) +
+                                             " joint poses: " + over_limit(Limit::kJointPoses));
+  }
+
   void expect_frame_number(const Token& t, long expected) {
     long value = 0;
     const char* end = t.text.data() + t.text.size();
@@ -449,9 +470,7 @@ class AmcParser {
       in_.fail(t, "expected frame number " + std::to_string(expected) + ", found " + quoted(t.text));
     if (!in_.at_line_start()) in_.fail(in_.peek(), "expected only the frame number on its line, found " +
                                                        quoted(in_.peek().text));
-    if (static_cast<size_t>(expected) * joints_.size() > kMaxSamples)
-      in_.fail(t, "too many frames: " + std::to_string(expected) + " frames of " + std::to_string(joints_.size()) +
-                      " joints exceed the limit of " + std::to_string(kMaxSamples) + " joint poses");
+
   }
 
   void read_bone_line(const Token& name, long frame, std::vector<double>* values, std::vector<long>* seen) {
@@ -500,6 +519,7 @@ class AmcParser {
   }
 
   TextScanner in_;
+  std::string_view text_;
   const std::string& asf_file_;
   const std::vector<JointChannels>& joints_;
   double angle_scale_;

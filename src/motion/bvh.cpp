@@ -2,13 +2,15 @@
 
 #include <array>
 #include <climits>
+#include <cstdint>
 #include <cmath>
 #include <numbers>
 #include <unordered_map>
 #include <vector>
 
-#include "motion/text_scanner.h"
+#include "util/text_scanner.h"
 #include "util/error.h"
+#include "util/limits.h"
 
 namespace synopsis {
 namespace {
@@ -72,10 +74,10 @@ class BvhParser {
   }
 
   // Reads `name { OFFSET ... CHANNELS ... ` after ROOT or JOINT; the children and '}' come later.
-  int begin_joint(const Token& keyword, int parent) {
-    if (skeleton_.joint_count() == kMaxJoints)
-      in_.fail(keyword,
-               "more than " + std::to_string(kMaxJoints) + " joints; expected at most " + std::to_string(kMaxJoints));
+  int begin_joint(const Token& keyword, int parent, size_t depth) {
+    if (skeleton_.joint_count() >= int_limit(Limit::kJoints)) in_.fail(keyword, "too many joints: " + over_limit(Limit::kJoints));
+    if (depth > static_cast<size_t>(limit(Limit::kDepth)))
+      in_.fail(keyword, "a joint " + std::to_string(depth) + " levels below the root: " + over_limit(Limit::kDepth));
     const Token name = in_.expect_word("a joint name after " + std::string(keyword.text));
     if (name.text == "{" || name.text == "}")
       in_.fail(name, "expected a joint name after " + std::string(keyword.text) + ", found " + quoted(name.text));
@@ -97,12 +99,12 @@ class BvhParser {
   void parse_hierarchy() {
     in_.expect("HIERARCHY");
     const Token root = in_.expect("ROOT");
-    std::vector<int> open = {begin_joint(root, -1)};
+    std::vector<int> open = {begin_joint(root, -1, 0)};
     while (!open.empty()) {
       const int joint = open.back();
       const Token t = in_.next();
       if (t.text == "JOINT") {
-        open.push_back(begin_joint(t, joint));
+        open.push_back(begin_joint(t, joint, open.size()));
       } else if (t.text == "End") {
         in_.expect("Site");
         in_.expect("{");
@@ -139,6 +141,10 @@ class BvhParser {
     if (frame_time <= 0)
       in_.fail(time_token, "expected a positive frame time in seconds, found " + quoted(time_token.text));
 
+    const std::int64_t poses = static_cast<std::int64_t>(frames) * skeleton_.joint_count();
+    if (poses > limit(Limit::kJointPoses))
+      in_.fail(frames_token, std::to_string(frames) + " frames of " + std::to_string(skeleton_.joint_count()) +
+                                 " joints are " + std::to_string(poses) + " joint poses: " + over_limit(Limit::kJointPoses));
     // Each value takes at least one character and one separator, so the rest of the text bounds the
     // number of frames it can hold; checking first keeps a false count from allocating anything.
     const int channels = channel_count_;

@@ -4,8 +4,9 @@
 // position channels may come before or after rotations and non-root joints may carry them. The
 // channels of a joint compose in the order listed: "Zrotation Yrotation Xrotation" is Rz*Ry*Rx.
 // Position channels add to the joint's OFFSET. One ROOT per file; a second one is an error.
-// Limits that keep hostile files from exhausting memory: at most kMaxJoints joints, 3 position and
-// 3 rotation channels per joint, and the declared frame count must match the data exactly.
+// Limits that keep hostile files from exhausting memory (util/limits.h): at most kJoints joints,
+// kDepth deep, kJointPoses frames x joints, 3 position and 3 rotation channels per joint; the
+// declared frame count must match the data exactly. All are checked before the motion is allocated.
 #pragma once
 
 #include <string>
@@ -20,8 +21,6 @@ struct BvhData {
   Skeleton skeleton;
   Motion motion;
 };
-
-inline constexpr int kMaxJoints = 4096;
 
 // `file` names the source in error messages. Throws InputError.
 BvhData parse_bvh(std::string_view text, const std::string& file, double scale = 1.0);

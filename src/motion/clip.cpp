@@ -7,7 +7,7 @@
 
 #include "motion/asf_amc.h"
 #include "motion/bvh.h"
-#include "motion/text_scanner.h"
+#include "util/text_scanner.h"
 #include "util/error.h"
 
 namespace synopsis {

@@ -1,53 +1,49 @@
 #include "pipeline/evaluation.h"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <nlohmann/json.hpp>
 #include <numeric>
 #include <random>
 
 #include "util/error.h"
+#include "util/json_reader.h"
+#include "util/text_scanner.h"
 
 namespace synopsis {
 
-Annotations read_annotations(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, 0, "cannot open the annotations file");
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path, 0, 0, std::string("not valid JSON: ") + e.what());
-  }
-  const auto fail = [&](const std::string& what) -> void { throw InputError(path, 0, 0, what); };
-  if (!doc.is_object() || !doc.contains("clips") || !doc["clips"].is_array()) fail("expected an object with a \"clips\" array");
+Annotations parse_annotations(const std::string& file, const std::string& text) {
+  const JsonReader reader(file, text);
+  const JsonObject root = reader.root();
   Annotations out;
-  if (doc.contains("tolerance")) {
-    if (!doc["tolerance"].is_number() || !(doc["tolerance"].get<double>() > 0)) fail("\"tolerance\": expected seconds > 0");
-    out.tolerance = doc["tolerance"].get<double>();
-  }
-  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-  for (const auto& c : doc["clips"]) {
-    if (!c.is_object() || !c.contains("clip") || !c["clip"].is_string() || !c.contains("moments") || !c["moments"].is_array())
-      fail("each clip needs \"clip\" (a path) and \"moments\" (an array)");
+  out.tolerance = root.number("tolerance", out.tolerance, 1e-6, 60.0);
+  root.text("how", "");
+  if (!root.has("clips")) root.fail("clips", "an array of annotated clips");
+  const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+  for (const JsonObject& c : root.objects("clips")) {
     AnnotatedClip clip;
-    clip.clip = (folder / c["clip"].get<std::string>()).lexically_normal().string();
-    clip.split = c.value("split", "development");
-    clip.rule = c.value("rule", "");
-    for (const auto& m : c["moments"]) {
-      if (!m.is_object() || !m.contains("frame") || !m["frame"].is_number_integer() || m["frame"].get<long>() < 0)
-        fail(c["clip"].get<std::string>() + ": each moment needs a \"frame\" >= 0");
-      clip.moments.push_back({m["frame"].get<int>(), m.value("label", "")});
+    if (!c.has("clip")) c.fail("clip", "the clip's file (a path relative to this file)");
+    clip.clip = (folder / c.string("clip", "")).lexically_normal().string();
+    clip.split = c.choice("split", "development", {"development", "test"});
+    clip.rule = c.text("rule", "");
+    for (const JsonObject& m : c.objects("moments")) {
+      if (!m.has("frame")) m.fail("frame", "the moment's file frame (a whole number >= 0)");
+      clip.moments.push_back({m.integer("frame", 0, 0, INT32_MAX), m.text("label", "")});
+      m.number("time", 0.0, 0.0, 1e9);  // informational: frame x frame time, for a reader
+      m.reject_unknown_keys();
     }
-    if (clip.moments.empty()) fail(c["clip"].get<std::string>() + ": no moments");
+    if (clip.moments.empty()) c.fail("moments", "at least one annotated moment");
+    c.reject_unknown_keys();
     out.clips.push_back(std::move(clip));
   }
-  if (out.clips.empty()) fail("no clips");
+  if (out.clips.empty()) root.fail("clips", "at least one annotated clip");
+  root.reject_unknown_keys();
   return out;
 }
+
+Annotations read_annotations(const std::string& path) { return parse_annotations(path, read_text_file(path, Limit::kSettingsBytes)); }
 
 int matched_moments(const std::vector<double>& picks, const std::vector<double>& moments, double tolerance) {
   // Kuhn's augmenting paths: tiny graphs (tens of nodes), exact maximum matching.

@@ -3,7 +3,9 @@
 // Annotations: a JSON file
 //   {"tolerance": 0.1,
 //    "clips": [{"clip": "path/relative/to/this/file.bvh", "split": "development"|"test",
-//               "rule": "jump", "moments": [{"frame": 715, "label": "apex of flight"}, ...]}, ...]}
+//               "rule": "jump", "moments": [{"frame": 715, "label": "apex of flight"}, ...]}, ...],
+//    "how": "..."}                              optional: how the moments were found
+// A moment's optional "time" (seconds) is for a reader of the file; "frame" is what counts.
 // A moment is caught when a pick lies within `tolerance` seconds of it, one to one: a pick
 // explains at most one moment, so two moments 0.2 s apart need two picks (a maximum bipartite
 // matching between picks and moments). Each method gets k = moments + 2 picks.
@@ -32,8 +34,10 @@ struct Annotations {
   std::vector<AnnotatedClip> clips;
 };
 
-// Throws InputError naming the file for anything malformed.
+// Throws InputError naming the file and the JSON Pointer of the field for anything malformed
+// (unknown keys included).
 Annotations read_annotations(const std::string& path);
+Annotations parse_annotations(const std::string& file, const std::string& text);  // file: for messages and the folder
 
 // The most moments that picks can explain one to one within `tolerance` seconds.
 int matched_moments(const std::vector<double>& pick_times, const std::vector<double>& moment_times, double tolerance);

@@ -18,6 +18,7 @@
 #include "render/shading.h"
 #include "render/tracer.h"
 #include "util/error.h"
+#include "util/limits.h"
 #include "util/parallel.h"
 
 namespace synopsis {
@@ -46,10 +47,20 @@ class FlushDenormals {
 };
 
 void check_options(const RenderOptions& o) {
-  if (o.width < 1 || o.width > 16384 || o.height < 1 || o.height > 16384)
-    throw InputError("render: the image size must be 1..16384 pixels each way, got " + std::to_string(o.width) + " x " +
-                     std::to_string(o.height));
-  if (o.spp < 1 || o.spp > 65536) throw InputError("render: samples per pixel must be 1..65536, got " + std::to_string(o.spp));
+  const int side = int_limit(Limit::kImageSide);
+  if (o.width < 1 || o.width > side || o.height < 1 || o.height > side)
+    throw InputError("render: the image size must be 1.." + std::to_string(side) + " pixels each way (" +
+                     limit_variable(Limit::kImageSide) + " raises it), got " + std::to_string(o.width) + " x " + std::to_string(o.height));
+  const std::int64_t pixels = static_cast<std::int64_t>(o.width) * o.height;
+  if (pixels > limit(Limit::kImagePixels))
+    throw InputError("render: a picture of " + std::to_string(o.width) + " x " + std::to_string(o.height) +
+                     " pixels is too large: " + over_limit(Limit::kImagePixels));
+  if (o.spp < 1 || o.spp > int_limit(Limit::kSpp))
+    throw InputError("render: samples per pixel must be 1.." + std::to_string(int_limit(Limit::kSpp)) + " (" +
+                     limit_variable(Limit::kSpp) + " raises it), got " + std::to_string(o.spp));
+  if (pixels * o.spp > limit(Limit::kSamples))
+    throw InputError("render: " + std::to_string(pixels) + " pixels x " + std::to_string(o.spp) + " samples are too many: " +
+                     over_limit(Limit::kSamples));
   if (!(o.filter_radius >= 0.5f && o.filter_radius <= 4.0f))
     throw InputError("render: the filter radius must be 0.5..4 pixels, got " + std::to_string(o.filter_radius));
   if (o.max_layers < 1) throw InputError("render: max_layers must be >= 1");

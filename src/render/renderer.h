@@ -56,8 +56,9 @@
 // 2 cores, 7 figures of 19.5k triangles, six of them ghosts): see the benchmark's header.
 //
 // Errors (InputError): validate(world) and validate(camera) failures; width or height outside
-// [1, 16384], spp outside [1, 65536], filter_radius outside [0.5, 4], max_layers < 1, a negative
-// or non-finite ink colour component, crease_angle outside (0, 180].
+// [1, kImageSide], more than kImagePixels pixels, spp outside [1, kSpp], more than kSamples
+// pixels x spp (util/limits.h), filter_radius outside [0.5, 4], max_layers < 1, a negative or
+// non-finite ink colour component, crease_angle outside (0, 180].
 #pragma once
 
 #include <Eigen/Core>

@@ -2,26 +2,66 @@
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "rig/vertex_normals.h"
 #include "util/error.h"
+#include "util/limits.h"
+#include "util/text_scanner.h"
 
 namespace synopsis {
 
 namespace {
-[[noreturn]] void fail(const std::filesystem::path& path, const std::string& what) { throw InputError(path.string(), 0, 0, what); }
+
+[[noreturn]] void fail(const std::string& file, const std::string& what) { throw InputError(file, 0, 0, what); }
+
+// The triangles the faces will make, counted on the text: "f a b c d" is 2. Refuses a face of more
+// than kMaxFaceCorners corners and a total over the limit, naming the line.
+void check_faces(const std::string& file, const std::string& text) {
+  std::int64_t triangles = 0;
+  long line = 0;
+  for (size_t begin = 0; begin < text.size();) {
+    size_t end = text.find('\n', begin);
+    if (end == std::string::npos) end = text.size();
+    ++line;
+    size_t i = text.find_first_not_of(" \t", begin);
+    if (i < end && text[i] == 'f' && i + 1 < end && (text[i + 1] == ' ' || text[i + 1] == '\t')) {
+      std::int64_t corners = 0;
+      for (i += 1; i < end;) {
+        i = text.find_first_not_of(" \t\r", i);
+        if (i >= end) break;
+        ++corners;
+        i = text.find_first_of(" \t\r\n", i);
+      }
+      if (corners > kMaxFaceCorners)
+        throw InputError(file, line, 0, "a face of " + std::to_string(corners) + " corners; expected at most " +
+                                            std::to_string(kMaxFaceCorners));
+      triangles += std::max<std::int64_t>(0, corners - 2);
+      if (triangles > limit(Limit::kTriangles))
+        throw InputError(file, line, 0, "too many triangles: " + over_limit(Limit::kTriangles));
+    }
+    begin = end + 1;
+  }
+}
+
 }  // namespace
 
 TriangleMesh read_obj_mesh(const std::filesystem::path& path) {
-  if (!std::filesystem::is_regular_file(path)) fail(path, "cannot open the mesh: no such file");
+  if (!std::filesystem::is_regular_file(path)) fail(path.string(), "cannot open the mesh: no such file");
+  return parse_obj_mesh(path.string(), read_text_file(path.string()));
+}
+
+TriangleMesh parse_obj_mesh(const std::string& path, const std::string& text) {
+  check_faces(path, text);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path.string(), config)) {
+  if (!reader.ParseFromString(text, "", config)) {
     std::string why = reader.Error();
     while (!why.empty() && std::isspace(static_cast<unsigned char>(why.back()))) why.pop_back();
     fail(path, "not a readable OBJ: " + (why.empty() ? std::string("tinyobjloader refused it") : why));

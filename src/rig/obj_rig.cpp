@@ -3,9 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -15,6 +13,8 @@
 #include "rig/obj_mesh.h"
 #include "rig/pose_fit.h"
 #include "util/error.h"
+#include "util/json_reader.h"
+#include "util/text_scanner.h"
 
 namespace synopsis {
 
@@ -27,80 +27,7 @@ using Eigen::Vector3d;
 // vertex are dropped (see the influences below), traces only add noise to the skinning.
 constexpr double kSmallestWeight = 0.01;
 
-struct JointMap {
-  fs::path file;
-  fs::path points;
-  std::map<std::string, std::string> joints, end_sites;
-  std::vector<std::string> keep_proportions;
-};
-
-[[noreturn]] void fail(const fs::path& file, const std::string& what) { throw InputError(file.string(), 0, 0, what); }
-
-std::map<std::string, std::string> string_map(const nlohmann::json& value, const fs::path& file,
-                                              const std::string& key) {
-  if (!value.is_object()) fail(file, "\"" + key + "\": expected an object of joint name -> reference point name");
-  std::map<std::string, std::string> out;
-  for (const auto& [name, point] : value.items()) {
-    if (!point.is_string()) fail(file, "\"" + key + "\": '" + name + "' should name a reference point (a string)");
-    out[name] = point.get<std::string>();
-  }
-  return out;
-}
-
-JointMap read_joint_map(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) fail(path, "cannot open the joint map");
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    fail(path, std::string("not valid JSON: ") + e.what());
-  }
-  if (!doc.is_object()) fail(path, "expected a JSON object with \"reference_points\" and \"joints\"");
-  JointMap map;
-  map.file = path;
-  for (const auto& [key, value] : doc.items()) {
-    if (key == "comment") continue;
-    if (key == "reference_points") {
-      if (!value.is_string()) fail(path, "\"reference_points\": expected a file name");
-      map.points = path.parent_path() / value.get<std::string>();
-    } else if (key == "joints") {
-      map.joints = string_map(value, path, key);
-    } else if (key == "end_sites") {
-      map.end_sites = string_map(value, path, key);
-    } else if (key == "keep_proportions") {
-      if (!value.is_array()) fail(path, "\"keep_proportions\": expected an array of joint names");
-      for (const auto& name : value) {
-        if (!name.is_string()) fail(path, "\"keep_proportions\": expected joint names (strings)");
-        map.keep_proportions.push_back(name.get<std::string>());
-      }
-    } else {
-      fail(path,
-           "unknown key \"" + key + "\"; expected comment, reference_points, joints, end_sites or keep_proportions");
-    }
-  }
-  if (map.points.empty()) fail(path, "missing \"reference_points\" (the file of the mesh's joint points)");
-  if (map.joints.empty()) fail(path, "missing \"joints\" (skeleton joint name -> reference point name)");
-  return map;
-}
-
-std::map<std::string, Vector3d> read_reference_points(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) fail(path, "cannot open the reference points file");
-  std::map<std::string, Vector3d> points;
-  std::string line;
-  for (long number = 1; std::getline(in, line); ++number) {
-    if (const size_t hash = line.find('#'); hash != std::string::npos) line.erase(hash);
-    std::istringstream fields(line);
-    std::string name, extra;
-    Vector3d p;
-    if (!(fields >> name)) continue;  // blank
-    if (!(fields >> p.x() >> p.y() >> p.z()) || (fields >> extra) || !p.allFinite())
-      throw InputError(path.string(), number, 0, "expected 'name x y z' (a name and three finite numbers)");
-    if (!points.emplace(name, p).second) throw InputError(path.string(), number, 0, "point '" + name + "' given twice");
-  }
-  return points;
-}
+[[noreturn]] void fail(const std::string& file, const std::string& what) { throw InputError(file, 0, 0, what); }
 
 // A rigid-or-stretching map that carries a mesh bone onto the skeleton's bone.
 struct BoneFit {
@@ -124,12 +51,53 @@ BoneFit stretch(const Vector3d& mesh_start, const Vector3d& mesh_end, const Vect
 
 }  // namespace
 
+JointMap parse_joint_map(const std::string& file, const std::string& text) {
+  const JsonReader reader(file, text);
+  const JsonObject root = reader.root();
+  JointMap map;
+  map.file = file;
+  root.text("comment", "");
+  if (!root.has("reference_points")) root.fail("reference_points", "the file of the mesh's joint points (a path)");
+  map.points = (fs::path(file).parent_path() / root.string("reference_points", "")).string();
+  if (!root.has("joints")) root.fail("joints", "an object of skeleton joint name -> reference point name");
+  map.joints = root.string_map("joints");
+  map.end_sites = root.string_map("end_sites");
+  map.keep_proportions = root.strings("keep_proportions");
+  root.reject_unknown_keys();
+  return map;
+}
+
+JointMap read_joint_map(const std::string& path) { return parse_joint_map(path, read_text_file(path, Limit::kSettingsBytes)); }
+
+ReferencePoints parse_reference_points(const std::string& file, const std::string& text) {
+  ReferencePoints points;
+  std::istringstream in(text);
+  std::string line;
+  for (long number = 1; std::getline(in, line); ++number) {
+    if (const size_t hash = line.find('#'); hash != std::string::npos) line.erase(hash);
+    std::istringstream fields(line);
+    std::string name, extra;
+    Vector3d p;
+    if (!(fields >> name)) continue;  // blank
+    if (!(fields >> p.x() >> p.y() >> p.z()) || (fields >> extra) || !p.allFinite())
+      throw InputError(file, number, 0, "expected 'name x y z' (a name and three finite numbers)");
+    if (!points.emplace(name, p).second) throw InputError(file, number, 0, "point '" + name + "' given twice");
+  }
+  return points;
+}
+
+ReferencePoints read_reference_points(const std::string& path) { return parse_reference_points(path, read_text_file(path)); }
+
 Rig bind_obj_mesh(const fs::path& obj, const Skeleton& skeleton, const ObjBindOptions& options, ObjBindReport* report) {
+  const JointMap map = read_joint_map(options.joint_map.string());
+  const ReferencePoints points = read_reference_points(map.points);
+  return bind_mesh(read_obj_mesh(obj), skeleton, map, points, report);
+}
+
+Rig bind_mesh(TriangleMesh mesh, const Skeleton& skeleton, const JointMap& map, const ReferencePoints& points, ObjBindReport* report) {
   SYNOPSIS_CHECK(skeleton.valid());
-  const JointMap map = read_joint_map(options.joint_map);
-  const std::map<std::string, Vector3d> points = read_reference_points(map.points);
   const int n = skeleton.joint_count();
-  const fs::path& mf = map.file;
+  const std::string& mf = map.file;
 
   // ---- The map, checked against the skeleton and the points.
   for (const auto& [name, point] : map.joints)
@@ -138,7 +106,7 @@ Rig bind_obj_mesh(const fs::path& obj, const Skeleton& skeleton, const ObjBindOp
     const auto it = points.find(point);
     if (it == points.end())
       fail(mf,
-           "\"" + key + "\": '" + name + "' maps to '" + point + "', which " + map.points.string() + " does not list");
+           "\"" + key + "\": '" + name + "' maps to '" + point + "', which " + map.points + " does not list");
     return it->second;
   };
   PoseTargets targets;
@@ -185,8 +153,6 @@ Rig bind_obj_mesh(const fs::path& obj, const Skeleton& skeleton, const ObjBindOp
     const int p = skeleton.parents[j];
     carrier[j] = p >= 0 && carrier[p] >= 0 ? carrier[p] : rigid[j] ? j : -1;
   }
-
-  TriangleMesh mesh = read_obj_mesh(obj);
 
   // ---- The bind pose: the skeleton turned to the mesh's bones.
   const WorldPose bind = pose_with_rotations(skeleton, fit_rotations(skeleton, targets), skeleton.offsets[0]);

@@ -55,12 +55,31 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <map>
+#include <string>
 #include <vector>
 
 #include "motion/skeleton.h"
+#include "rig/mesh.h"
 #include "rig/skinning.h"
 
 namespace synopsis {
+
+// The joint map file, parsed.
+struct JointMap {
+  std::string file;    // for messages
+  std::string points;  // the reference points file, resolved against the map's folder
+  std::map<std::string, std::string> joints, end_sites;
+  std::vector<std::string> keep_proportions;
+};
+
+// Point name -> position, in the mesh's coordinates.
+using ReferencePoints = std::map<std::string, Eigen::Vector3d>;
+
+JointMap read_joint_map(const std::string& path);
+JointMap parse_joint_map(const std::string& file, const std::string& text);  // file: for messages and the folder
+ReferencePoints read_reference_points(const std::string& path);
+ReferencePoints parse_reference_points(const std::string& file, const std::string& text);
 
 struct ObjBindOptions {
   std::filesystem::path joint_map;  // the JSON file above
@@ -74,7 +93,11 @@ struct ObjBindReport {
   std::vector<Eigen::Vector3d> reference_points;  // one per joint
 };
 
+// Reads the OBJ, the map and its points, and binds.
 Rig bind_obj_mesh(const std::filesystem::path& obj, const Skeleton& skeleton, const ObjBindOptions& options,
                   ObjBindReport* report = nullptr);
+// Binds a mesh already read (steps 2-6) with a map and points already read.
+Rig bind_mesh(TriangleMesh mesh, const Skeleton& skeleton, const JointMap& map, const ReferencePoints& points,
+              ObjBindReport* report = nullptr);
 
 }  // namespace synopsis

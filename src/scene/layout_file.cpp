@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 
-#include "motion/text_scanner.h"
-#include "scene/json_reader.h"
+#include "util/text_scanner.h"
+#include "util/json_reader.h"
 #include "util/error.h"
+#include "util/limits.h"
 
 namespace synopsis {
 
@@ -38,7 +40,7 @@ TextAlign align_of(const JsonObject& o, TextAlign fallback) {
 // A band's height: given, or a multiple of the font size; never lower than the font.
 int band_height(const JsonObject& o, double size, double factor) {
   if (!o.has("height")) return static_cast<int>(std::lround(factor * size));
-  const int h = o.integer("height", 1, 1, kMaxPageSide);
+  const int h = o.integer("height", 1, 1, int_limit(Limit::kImageSide));
   if (h < size) o.fail("height", "at least the font size (" + shown(size) + "), found " + std::to_string(h));
   return h;
 }
@@ -99,10 +101,10 @@ PageTemplate parse_layout(const std::string& file, const std::string& text) {
   t.name = root.string("name", std::filesystem::path(file).stem().string());
 
   const JsonObject page = root.object("page");
-  t.page.width = page.integer("width", t.page.width, kMinPageSide, kMaxPageSide);
-  t.page.height = page.integer("height", t.page.height, kMinPageSide, kMaxPageSide);
-  t.page.margin = page.integer("margin", t.page.margin, 0, kMaxPageSide);
-  t.page.gutter = page.integer("gutter", t.page.gutter, 0, kMaxPageSide);
+  t.page.width = page.integer("width", t.page.width, kMinPageSide, int_limit(Limit::kImageSide));
+  t.page.height = page.integer("height", t.page.height, kMinPageSide, int_limit(Limit::kImageSide));
+  t.page.margin = page.integer("margin", t.page.margin, 0, int_limit(Limit::kImageSide));
+  t.page.gutter = page.integer("gutter", t.page.gutter, 0, int_limit(Limit::kImageSide));
   if (auto c = page.colour("background")) t.page.background = *c;
   page.reject_unknown_keys();
 
@@ -142,27 +144,28 @@ PageTemplate parse_layout(const std::string& file, const std::string& text) {
   if (given.size() > 1)
     root.fail(given[1], "one panel arrangement only, found both \"" + given[0] + "\" and \"" + given[1] + "\"");
 
-  const std::string limit = std::to_string(kMaxLayoutPanels);
+  const int max_panels = int_limit(Limit::kPanels);
+  const std::string most = std::to_string(max_panels) + " panels (" + limit_variable(Limit::kPanels) + " raises it)";
   if (given[0] == "grid") {
     const JsonObject grid = root.object("grid");
-    const int rows = grid.integer("rows", 1, 1, kMaxLayoutPanels);
-    const int columns = grid.integer("columns", 1, 1, kMaxLayoutPanels);
+    const int rows = grid.integer("rows", 1, 1, max_panels);
+    const int columns = grid.integer("columns", 1, 1, max_panels);
     grid.reject_unknown_keys();
-    if (rows * columns > kMaxLayoutPanels)
-      grid.fail("columns", "at most " + limit + " panels, found " + std::to_string(rows) + " x " + std::to_string(columns));
+    if (static_cast<std::int64_t>(rows) * columns > max_panels)
+      grid.fail("columns", "at most " + most + ", found " + std::to_string(rows) + " x " + std::to_string(columns));
     t.panels = row_slots(std::vector<int>(static_cast<size_t>(rows), columns));
   } else if (given[0] == "rows") {
-    const std::vector<int> counts = root.integers("rows", 1, kMaxLayoutPanels);
+    const std::vector<int> counts = root.integers("rows", 1, max_panels);
     if (counts.empty()) root.fail("rows", "the panels of each row, e.g. [1, 3, 2], found []");
-    int total = 0;
+    std::int64_t total = 0;
     for (int n : counts) total += n;
-    if (total > kMaxLayoutPanels) root.fail("rows", "at most " + limit + " panels, found " + std::to_string(total));
+    if (total > max_panels) root.fail("rows", "at most " + most + ", found " + std::to_string(total));
     t.panels = row_slots(counts);
   } else {
     const std::vector<JsonObject> panels = root.objects("panels");
     if (panels.empty()) root.fail("panels", "at least one panel, found []");
-    if (panels.size() > static_cast<size_t>(kMaxLayoutPanels))
-      root.fail("panels", "at most " + limit + " panels, found " + std::to_string(panels.size()));
+    if (panels.size() > static_cast<size_t>(max_panels))
+      root.fail("panels", "at most " + most + ", found " + std::to_string(panels.size()));
     for (const JsonObject& p : panels) {
       const char* rect_form = "[x, y, width, height]: 4 fractions of the panel area";
       if (!p.has("rect")) p.fail("rect", rect_form);
@@ -195,10 +198,10 @@ PageTemplate parse_layout(const std::string& file, const std::string& text) {
   return t;
 }
 
-PageTemplate read_layout_file(const std::string& path) { return parse_layout(path, read_text_file(path, 1 << 20)); }
+PageTemplate read_layout_file(const std::string& path) { return parse_layout(path, read_text_file(path, Limit::kSettingsBytes)); }
 
 PageTemplate grid_template(int rows, int columns) {
-  SYNOPSIS_CHECK(rows >= 1 && columns >= 1 && rows * columns <= kMaxLayoutPanels);
+  SYNOPSIS_CHECK(rows >= 1 && columns >= 1 && rows * columns <= int_limit(Limit::kPanels));
   PageTemplate t;
   t.name = "grid-" + std::to_string(rows) + "x" + std::to_string(columns);
   t.panels = row_slots(std::vector<int>(static_cast<size_t>(rows), columns));
@@ -245,9 +248,14 @@ std::string find_layout(const std::string& name_or_path, const std::string& layo
 
 PagePlacement place_page(const PageTemplate& layout, int width, int height) {
   SYNOPSIS_CHECK(!layout.panels.empty());
-  if (width < kMinPageSide || height < kMinPageSide || width > kMaxPageSide || height > kMaxPageSide)
+  const int side = int_limit(Limit::kImageSide);
+  if (width < kMinPageSide || height < kMinPageSide || width > side || height > side)
     throw InputError(page_prefix(layout) + "a page of " + size_text(width, height) + " px: expected sides in [" +
-                     std::to_string(kMinPageSide) + ", " + std::to_string(kMaxPageSide) + "]");
+                     std::to_string(kMinPageSide) + ", " + std::to_string(side) + "]" +
+                     (width > side || height > side ? std::string(" (") + limit_variable(Limit::kImageSide) + " raises the largest)" : ""));
+  if (static_cast<std::int64_t>(width) * height > limit(Limit::kImagePixels))
+    throw InputError(page_prefix(layout) + "a page of " + size_text(width, height) + " px has too many pixels: " +
+                     over_limit(Limit::kImagePixels));
   const int margin = layout.page.margin;
   const double gutter = layout.page.gutter;
   const int title_height = layout.title.text.empty() ? 0 : layout.title.height;

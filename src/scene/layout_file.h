@@ -7,7 +7,7 @@
 //
 //   {
 //     "name": "grid-2x2",                         default: the file's name without ".json"
-//     "page":    {"width": 1600, "height": 900,   the default page size, pixels, 16..16384
+//     "page":    {"width": 1600, "height": 900,   the default page size, pixels, 16..16384 (limits.h)
 //                 "margin": 24, "gutter": 16,     around everything / between neighbouring panels
 //                 "background": "#ffffff"},
 //     "title":   {"text": "", "size": 32, "bold": true, "align": "centre",   "" = no title
@@ -55,8 +55,9 @@
 
 namespace synopsis {
 
-constexpr int kMinPageSide = 16, kMaxPageSide = 16384;  // pixels
-constexpr int kMaxLayoutPanels = 64;
+// A page's sides are at least kMinPageSide and at most limits.h kImageSide pixels, its area at most
+// kImagePixels; a layout has at most kPanels panels.
+constexpr int kMinPageSide = 16;  // pixels
 constexpr int kMinPanelImage = 8;  // pixels, either direction
 
 // Page pixels: x from the left edge, y down from the top; illustrate's PageRect, one for one.
@@ -116,7 +117,7 @@ PageTemplate read_layout_file(const std::string& path);
 PageTemplate parse_layout(const std::string& file, const std::string& text);  // file: for messages
 
 // rows x columns equal panels, no title, the default page, border and caption (storyboard strips
-// are 1 x K). The caller keeps rows, columns >= 1 and rows x columns <= kMaxLayoutPanels.
+// are 1 x K). The caller keeps rows, columns >= 1 and rows x columns <= the panel limit (limits.h kPanels).
 PageTemplate grid_template(int rows, int columns);
 
 // The template with its pixel sizes (margin, gutter, bands, fonts, border) times factor > 0: a
@@ -143,7 +144,7 @@ struct PagePlacement {
   std::vector<PanelPlace> panels;  // one per template panel, in its order
 };
 
-// Throws InputError if the page is outside kMinPageSide..kMaxPageSide, or too small for the
+// Throws InputError if the page is outside kMinPageSide..kImageSide (or over kImagePixels), or too small for the
 // layout (saying roughly what size it needs).
 PagePlacement place_page(const PageTemplate& layout, int width, int height);
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <set>
 
-#include "motion/text_scanner.h"
+#include "util/text_scanner.h"
 #include "util/error.h"
 
 namespace synopsis {
@@ -138,7 +138,7 @@ MaterialLibrary parse_material_file(const std::string& file, const std::string& 
   return MaterialLibrary(std::move(blocks));
 }
 
-MaterialLibrary read_material_file(const std::string& path) { return parse_material_file(path, read_text_file(path, 1 << 20)); }
+MaterialLibrary read_material_file(const std::string& path) { return parse_material_file(path, read_text_file(path, Limit::kSettingsBytes)); }
 
 const MaterialLibrary& default_materials() {
   static const MaterialLibrary library = parse_material_file("materials/default.txt (built in)",

@@ -3,9 +3,10 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "motion/text_scanner.h"
-#include "scene/json_reader.h"
+#include "util/text_scanner.h"
+#include "util/json_reader.h"
 #include "util/error.h"
+#include "util/limits.h"
 
 namespace synopsis {
 
@@ -126,9 +127,9 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   style.reject_unknown_keys();
 
   const JsonObject image = root.object("image");
-  if (image.has("width")) s.image.width = image.integer("width", 0, 8, 16384);
-  if (image.has("height")) s.image.height = image.integer("height", 0, 8, 16384);
-  s.image.spp = image.integer("spp", s.image.spp, 1, 4096);
+  if (image.has("width")) s.image.width = image.integer("width", 0, 8, int_limit(Limit::kImageSide));
+  if (image.has("height")) s.image.height = image.integer("height", 0, 8, int_limit(Limit::kImageSide));
+  s.image.spp = image.integer("spp", s.image.spp, 1, int_limit(Limit::kSpp));
   s.image.seed = image.integer("seed", s.image.seed, 0, 1 << 30);
   s.image.alpha = image.boolean("alpha", false);
   image.reject_unknown_keys();
@@ -139,6 +140,6 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   return s;
 }
 
-SceneSpec read_scene_file(const std::string& path) { return parse_scene(path, read_text_file(path, 1 << 20)); }
+SceneSpec read_scene_file(const std::string& path) { return parse_scene(path, read_text_file(path, Limit::kSettingsBytes)); }
 
 }  // namespace synopsis

@@ -3,6 +3,8 @@
 // InputError: the user's input (a file, a flag, a request) is wrong. It is an expected outcome: the
 // front prints what() as one line on stderr and exits with code 2. The message names the file, the
 // line (and column where it helps) and what was expected: "walk.bvh:12:5: expected '{' after ROOT".
+// It is always one line of at most kMaxMessage bytes: control characters a file put into it (a
+// joint name with a newline) show as '?', and a longer message is cut with "...".
 //
 // SYNOPSIS_CHECK: an internal invariant. Failing one is a bug in synopsis, never the user's fault; it
 // throws InternalError, which the front turns into exit code 1.
@@ -15,11 +17,22 @@ namespace synopsis {
 
 class InputError : public std::runtime_error {
  public:
+  static constexpr size_t kMaxMessage = 600;
+
   // A problem with no position (a missing file, a bad flag value).
-  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+  explicit InputError(const std::string& message) : std::runtime_error(one_line(message)) {}
   // A problem at a place in a file; line and column are 1-based, 0 leaves them out.
   InputError(const std::string& file, long line, long column, const std::string& message)
-      : std::runtime_error(format(file, line, column, message)) {}
+      : std::runtime_error(one_line(format(file, line, column, message))) {}
+
+  static std::string one_line(std::string s) {
+    for (char& c : s)
+      if (static_cast<unsigned char>(c) < 32 || c == 127) c = '?';
+    if (s.size() <= kMaxMessage) return s;
+    size_t cut = kMaxMessage - 3;
+    while (cut > 0 && (static_cast<unsigned char>(s[cut]) & 0xC0) == 0x80) --cut;  // not inside a UTF-8 character
+    return s.substr(0, cut) + "...";
+  }
 
   static std::string format(const std::string& file, long line, long column, const std::string& message) {
     std::string s = file;

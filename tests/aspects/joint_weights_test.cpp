@@ -94,9 +94,11 @@ TEST(JointWeights, RejectsMalformedFiles) {
   };
   expect_error("{", "not valid JSON");
   expect_error("[1, 2]", "expected a JSON object");
-  expect_error(R"({"a": -1})", ">= 0");
-  expect_error(R"({"a": "heavy"})", ">= 0");
-  expect_error(R"({"speed": {"a": 1}})", "one of positions");
+  expect_error(R"({"a": -1})", "/a: expected a number in [0, 1000000]");
+  expect_error(R"({"a": "heavy"})", "/a: expected a number in [0, 1000000]");
+  expect_error(R"({"a": null})", "/a: expected a weight");
+  expect_error(R"({"angles": {"a": 1e9}})", "/angles/a: expected a number in [0, 1000000]");
+  expect_error(R"({"speed": {"a": 1}})", "/speed: expected a joint weight, or an object named positions");
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "motion/kinematics.h"
 #include "test_paths.h"
 #include "util/error.h"
+#include "util/limits.h"
 
 namespace synopsis {
 namespace {
@@ -240,26 +241,52 @@ TEST(AsfAmc, HierarchyMayNameAChildBeforeItsParentsLine) {
   EXPECT_TRUE(s.valid());
 }
 
-// A chain as deep as the joint limit allows: nothing may recurse per level.
-TEST(AsfAmc, DeepChain) {
-  const int bones = kMaxJoints - 1;
+// `bones` bones below the root: a chain (each the child of the one before) or a fan (all children
+// of the root), every bone 1 long along +Y.
+std::string many_bones_asf(int bones, bool chain) {
   std::string asf = ":root\n order TX TY TZ RX RY RZ\n axis XYZ\n:bonedata\n";
   std::string hierarchy = ":hierarchy\nbegin\n";
-  std::string parent = "root";
   for (int b = 1; b <= bones; ++b) {
     const std::string bone = "bone" + std::to_string(b);
     asf += "begin\nname " + bone + "\ndirection 0 1 0\nlength 1\naxis 0 0 0 XYZ\nend\n";
-    hierarchy += parent + " " + bone + "\n";
-    parent = bone;
+    hierarchy += (chain && b > 1 ? "bone" + std::to_string(b - 1) : std::string("root")) + " " + bone + "\n";
   }
-  const AsfAmcData data = parse_asf_amc(asf + hierarchy + "end\n", "t.asf", "1\nroot 0 0 0 0 0 0\n", "t.amc");
-  ASSERT_EQ(data.skeleton.joint_count(), kMaxJoints);
-  EXPECT_EQ(data.skeleton.parents.back(), kMaxJoints - 2);
+  return asf + hierarchy + "end\n";
+}
+
+// A chain as deep as the depth limit allows: nothing may recurse per level.
+TEST(AsfAmc, DeepChain) {
+  const int bones = static_cast<int>(limit(Limit::kDepth));
+  const AsfAmcData data = parse_asf_amc(many_bones_asf(bones, true), "t.asf", "1\nroot 0 0 0 0 0 0\n", "t.amc");
+  ASSERT_EQ(data.skeleton.joint_count(), bones + 1);
+  EXPECT_EQ(data.skeleton.parents.back(), bones - 1);
   expect_near(forward_kinematics(data.skeleton, data.motion, 0).end_sites.at(0), Eigen::Vector3d(0, bones, 0));
 
-  const std::string one_more = "begin\nname extra\ndirection 0 1 0\nlength 1\naxis 0 0 0 XYZ\nend\n";
-  const std::string too_many = asf + one_more + hierarchy + "end\n";
-  EXPECT_EQ(error_of(too_many, "1\n"), at("t.asf", too_many, "begin\nname extra") + ": more than 4095 bones");
+  const std::string too_deep = many_bones_asf(bones + 1, true);
+  EXPECT_EQ(error_of(too_deep, "1\n"), "t.asf:" + std::to_string(line_of(too_deep, ":hierarchy") + 1) + ": bone 'bone" +
+                                            std::to_string(bones + 1) + "' is " + std::to_string(bones + 1) +
+                                            " levels below the root: the limit is " + std::to_string(bones) +
+                                            " (SYNOPSIS_MAX_DEPTH raises it)");
+}
+
+TEST(AsfAmc, TooManyBonesAreRefusedAtTheFirstOneTooMany) {
+  const int joints = int_limit(Limit::kJoints);
+  EXPECT_EQ(parse_asf_amc(many_bones_asf(joints - 1, false), "t.asf", "1\nroot 0 0 0 0 0 0\n", "t.amc").skeleton.joint_count(), joints);
+  const std::string too_many = many_bones_asf(joints, false);
+  EXPECT_EQ(error_of(too_many, "1\n"), at("t.asf", too_many, "begin\nname bone" + std::to_string(joints) + "\n") +
+                                            ": too many bones (with the root): the limit is " + std::to_string(joints) +
+                                            " (SYNOPSIS_MAX_JOINTS raises it)");
+}
+
+// An AMC's frames are counted before any is stored: an endless clip is refused up front.
+TEST(AsfAmc, TooManyFramesAreRefusedBeforeReading) {
+  const std::string asf = many_bones_asf(1023, false);  // 1024 joints, only the root moves
+  const std::int64_t frames = limit(Limit::kJointPoses) / 1024 + 1;
+  std::string amc;
+  for (std::int64_t f = 1; f <= frames; ++f) amc += std::to_string(f) + "\nroot 0 0 0 0 0 0\n";
+  EXPECT_EQ(error_of(asf, amc), "t.amc: too many frames: " + std::to_string(frames) + " frames of 1024 joints are " +
+                                    std::to_string(frames * 1024) + " joint poses: the limit is " +
+                                    std::to_string(limit(Limit::kJointPoses)) + " (SYNOPSIS_MAX_JOINT_POSES raises it)");
 }
 
 TEST(AsfAmc, TruncatedAsf) {

@@ -3,6 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -10,6 +11,7 @@
 #include "motion/kinematics.h"
 #include "test_paths.h"
 #include "util/error.h"
+#include "util/limits.h"
 
 namespace synopsis {
 namespace {
@@ -218,9 +220,11 @@ TEST(BvhErrors, FrameCountDisagreesWithTheData) {
 TEST(BvhErrors, AbsurdCountsAreRefusedBeforeAllocating) {
   EXPECT_EQ(parse_error(with_line(22, "Frames: 99999999999")),
             "t.bvh:22:9: expected a frame count between 1 and 2147483647, found '99999999999'");
-  EXPECT_THAT(
-      parse_error(with_line(22, "Frames: 2000000000")),
-      HasSubstr("t.bvh:22:9: Frames: 2000000000 disagrees with the data: the rest of the file holds at most 4 "));
+  EXPECT_EQ(parse_error(with_line(22, "Frames: 2000000000")),
+            "t.bvh:22:9: 2000000000 frames of 3 joints are 6000000000 joint poses: the limit is " +
+                std::to_string(limit(Limit::kJointPoses)) + " (SYNOPSIS_MAX_JOINT_POSES raises it)");
+  EXPECT_THAT(parse_error(with_line(22, "Frames: 2000000")),
+              HasSubstr("t.bvh:22:9: Frames: 2000000 disagrees with the data: the rest of the file holds at most 4 "));
   EXPECT_EQ(parse_error(with_line(5, "  CHANNELS 2000000000 Xposition")),
             "t.bvh:5:12: expected a channel count between 1 and 6, found '2000000000'");
   EXPECT_THAT(parse_error(with_line(5, "  CHANNELS 0")),
@@ -313,14 +317,33 @@ std::string chain_bvh(int depth) {
   return text + "\n";
 }
 
-TEST(BvhErrors, TooManyJointsIsRefusedWithoutRecursion) {
-  // Joint k (k >= 1) is declared on line 2 + 4k; joint kMaxJoints is the first one too many.
-  EXPECT_EQ(parse_error(chain_bvh(100000)), "t.bvh:" + std::to_string(2 + 4 * kMaxJoints) + ":1: more than " +
-                                                std::to_string(kMaxJoints) + " joints; expected at most " +
-                                                std::to_string(kMaxJoints));
-  const BvhData deepest = parse_bvh(chain_bvh(kMaxJoints), "t.bvh");
-  ASSERT_EQ(deepest.skeleton.joint_count(), kMaxJoints);
-  expect_near(forward_kinematics(deepest.skeleton, deepest.motion, 0).positions.back(), {0, kMaxJoints - 1, 0});
+TEST(BvhErrors, TooDeepIsRefusedWithoutRecursion) {
+  // Joint k (k >= 1) is declared on line 2 + 4k; joint kDepth + 1 is the first one too deep.
+  const int depth = static_cast<int>(limit(Limit::kDepth));
+  EXPECT_EQ(parse_error(chain_bvh(100000)), "t.bvh:" + std::to_string(2 + 4 * (depth + 1)) + ":1: a joint " +
+                                                std::to_string(depth + 1) + " levels below the root: the limit is " +
+                                                std::to_string(depth) + " (SYNOPSIS_MAX_DEPTH raises it)");
+  const BvhData deepest = parse_bvh(chain_bvh(depth + 1), "t.bvh");
+  ASSERT_EQ(deepest.skeleton.joint_count(), depth + 1);
+  expect_near(forward_kinematics(deepest.skeleton, deepest.motion, 0).positions.back(), {0, static_cast<double>(depth), 0});
+}
+
+// A root with `children` joints below it, one channel each, one frame of zeros.
+std::string fan_bvh(int children) {
+  std::string text = "HIERARCHY\nROOT j0\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n";
+  for (int j = 1; j <= children; ++j) text += "JOINT j" + std::to_string(j) + "\n{\nOFFSET 0 1 0\nCHANNELS 1 Xrotation\n}\n";
+  text += "}\nMOTION\nFrames: 1\nFrame Time: 1\n";
+  for (int j = 0; j <= children; ++j) text += "0 ";
+  return text + "\n";
+}
+
+TEST(BvhErrors, TooManyJointsAreRefusedAtTheFirstOneTooMany) {
+  const int joints = int_limit(Limit::kJoints);
+  EXPECT_EQ(parse_bvh(fan_bvh(joints - 1), "t.bvh").skeleton.joint_count(), joints);
+  // Child k is declared on line 1 + 5k.
+  EXPECT_EQ(parse_error(fan_bvh(100000)), "t.bvh:" + std::to_string(1 + 5 * joints) +
+                                              ":1: too many joints: the limit is " + std::to_string(joints) +
+                                              " (SYNOPSIS_MAX_JOINTS raises it)");
 }
 
 // --- the real cgspeed file ---

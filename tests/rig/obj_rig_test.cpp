@@ -8,6 +8,7 @@
 
 #include "motion/clip.h"
 #include "rig/bones.h"
+#include "rig/obj_mesh.h"
 #include "test_paths.h"
 #include "util/error.h"
 #include "util/parallel.h"
@@ -251,12 +252,29 @@ TEST_F(BadObjInput, MalformedObj) {
   EXPECT_NE(faceless.find("no faces"), std::string::npos) << faceless;
 }
 
+TEST(ObjMesh, FacesAreCountedBeforeTinyObjLoaderReadsThem) {
+  std::string vertices;
+  for (int i = 0; i < 300; ++i) vertices += "v " + std::to_string(i) + " " + std::to_string(i * i % 7) + " 0\n";
+  const auto face = [](int corners) {
+    std::string f = "f";
+    for (int i = 1; i <= corners; ++i) f += " " + std::to_string(i);
+    return f + "\n";
+  };
+  EXPECT_EQ(parse_obj_mesh("m.obj", vertices + face(4) + face(255)).triangle_count(), 2 + 253);
+  try {
+    parse_obj_mesh("m.obj", vertices + face(3) + face(256));
+    FAIL() << "a 256-corner face was read";
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "m.obj:302: a face of 256 corners; expected at most 255");
+  }
+}
+
 TEST_F(BadObjInput, MalformedMap) {
   const std::string json = error(mesh_file(), write("broken.json", "{\"joints\": "));
   EXPECT_NE(json.find("broken.json"), std::string::npos);
   EXPECT_NE(json.find("JSON"), std::string::npos);
   map_["extra"] = 1;
-  EXPECT_NE(error(mesh_file(), write_map()).find("unknown key \"extra\""), std::string::npos);
+  EXPECT_NE(error(mesh_file(), write_map()).find("/extra: unknown key"), std::string::npos);
 }
 
 TEST_F(BadObjInput, UnmappedJoint) {

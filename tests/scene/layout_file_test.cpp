@@ -420,11 +420,11 @@ TEST(LayoutFile, BadLayoutsNameTheFileTheFieldAndWhatWasExpected) {
             "layout/l.json: /panels/1/rect: expected a rect that does not overlap /panels/0, found them sharing 0.1 x 0.5 of the panel area");
   EXPECT_EQ(error_of(R"({"panels": [{"rect": [0, 0, 0.5005, 1]}, {"rect": [0.5, 0, 0.5, 1]}]})"), "<no error>");
   // 65 panels, each way of writing them.
-  EXPECT_EQ(error_of(R"({"grid": {"rows": 5, "columns": 13}})"), "layout/l.json: /grid/columns: expected at most 64 panels, found 5 x 13");
-  EXPECT_EQ(error_of(R"({"rows": [60, 5]})"), "layout/l.json: /rows: expected at most 64 panels, found 65");
+  EXPECT_EQ(error_of(R"({"grid": {"rows": 5, "columns": 13}})"), "layout/l.json: /grid/columns: expected at most 64 panels (SYNOPSIS_MAX_PANELS raises it), found 5 x 13");
+  EXPECT_EQ(error_of(R"({"rows": [60, 5]})"), "layout/l.json: /rows: expected at most 64 panels (SYNOPSIS_MAX_PANELS raises it), found 65");
   std::string many = R"({"page": {"width": 16384, "gutter": 0, "margin": 0}, "caption": {"text": ""}, "panels": [)";
   for (int i = 0; i < 65; ++i) many += (i ? ", " : "") + std::string(R"({"rect": [)") + std::to_string(i / 65.0) + ", 0, 0.015, 1]}";
-  EXPECT_EQ(error_of(many + "]}"), "layout/l.json: /panels: expected at most 64 panels, found 65");
+  EXPECT_EQ(error_of(many + "]}"), "layout/l.json: /panels: expected at most 64 panels (SYNOPSIS_MAX_PANELS raises it), found 65");
   EXPECT_EQ(error_of(R"({"grid": {"rows": 8, "columns": 8}})"), "<no error>");  // 64 is fine
   // Placeholders: unknown, unmatched either way, where they are written.
   EXPECT_EQ(error_of("{" + grid + R"(, "caption": {"text": "frame {fram}"}})"),

@@ -1,8 +1,10 @@
-#include "scene/json_reader.h"
+#include "util/json_reader.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
-#include "motion/text_scanner.h"
+#include "util/text_scanner.h"
 #include "util/error.h"
 
 namespace synopsis {
@@ -14,6 +16,28 @@ std::string shown(double v) {
   s.erase(s.find_last_not_of('0') + 1);
   if (!s.empty() && s.back() == '.') s.pop_back();
   return s;
+}
+
+// A key as a JSON Pointer token ('~' -> "~0", '/' -> "~1"), printable and short.
+std::string pointer_token(const std::string& key) {
+  std::string out;
+  for (size_t i = 0; i < key.size(); ++i) {
+    if (out.size() >= 40) return out + "...";
+    const auto c = static_cast<unsigned char>(key[i]);
+    if (c == '~') out += "~0";
+    else if (c == '/') out += "~1";
+    else out += c < 32 || c == 127 ? '?' : static_cast<char>(c);
+  }
+  return out;
+}
+
+// A whole number in [low, high]; an unsigned value beyond INT64_MAX must not wrap into range.
+bool whole_in(const nlohmann::json& v, int low, int high) {
+  if (v.is_number_unsigned()) {
+    const std::uint64_t u = v.get<std::uint64_t>();
+    return high >= 0 && u <= static_cast<std::uint64_t>(high) && static_cast<std::int64_t>(u) >= low;
+  }
+  return v.is_number_integer() && v.get<std::int64_t>() >= low && v.get<std::int64_t>() <= high;
 }
 
 // Line and column (1-based) of a byte offset.
@@ -28,7 +52,7 @@ std::pair<long, long> place(const std::string& text, size_t offset) {
 
 }  // namespace
 
-JsonReader::JsonReader(const std::string& path) : JsonReader(path, read_text_file(path, 1 << 20)) {}
+JsonReader::JsonReader(const std::string& path) : JsonReader(path, read_text_file(path, Limit::kSettingsBytes)) {}
 
 JsonReader::JsonReader(const std::string& file, const std::string& text) : file_(file) {
   try {
@@ -45,8 +69,10 @@ JsonReader::JsonReader(const std::string& file, const std::string& text) : file_
 JsonObject::JsonObject(const JsonReader* reader, const nlohmann::json* value, std::string pointer)
     : reader_(reader), value_(value), pointer_(std::move(pointer)) {}
 
+std::string JsonObject::pointer(const std::string& key) const { return pointer_ + "/" + pointer_token(key); }
+
 void JsonObject::fail(const std::string& key, const std::string& expected) const {
-  throw InputError(reader_->file() + ": " + pointer_ + "/" + key + ": expected " + expected);
+  throw InputError(reader_->file() + ": " + pointer(key) + ": expected " + expected);
 }
 
 const nlohmann::json* JsonObject::get(const std::string& key) const {
@@ -72,7 +98,7 @@ int JsonObject::integer(const std::string& key, int fallback, int low, int high)
   const nlohmann::json* v = get(key);
   if (!v) return fallback;
   const std::string range = "a whole number in [" + std::to_string(low) + ", " + std::to_string(high) + "]";
-  if (!v->is_number_integer() || v->get<long long>() < low || v->get<long long>() > high) fail(key, range);
+  if (!whole_in(*v, low, high)) fail(key, range);
   return v->get<int>();
 }
 
@@ -103,7 +129,7 @@ std::string JsonObject::choice(const std::string& key, const std::string& fallba
     if (s == c) return s;
   std::string list;
   for (const std::string& c : choices) list += (list.empty() ? "" : "|") + c;
-  fail(key, "one of " + list + ", found \"" + s + "\"");
+  fail(key, "one of " + list + ", found \"" + pointer_token(s) + "\"");
 }
 
 std::optional<Eigen::Vector3d> JsonObject::vector3(const std::string& key) const {
@@ -126,7 +152,7 @@ std::vector<int> JsonObject::integers(const std::string& key, int low, int high)
   if (!v->is_array()) fail(key, what);
   std::vector<int> out;
   for (const nlohmann::json& e : *v) {
-    if (!e.is_number_integer() || e.get<long long>() < low || e.get<long long>() > high) fail(key, what);
+    if (!whole_in(e, low, high)) fail(key, what);
     out.push_back(e.get<int>());
   }
   return out;
@@ -167,10 +193,47 @@ std::optional<Eigen::Vector3f> JsonObject::colour(const std::string& key) const 
   return out;
 }
 
+std::vector<std::string> JsonObject::strings(const std::string& key) const {
+  const nlohmann::json* v = get(key);
+  if (!v) return {};
+  if (!v->is_array()) fail(key, "an array of non-empty strings");
+  std::vector<std::string> out;
+  for (const nlohmann::json& e : *v) {
+    if (!e.is_string() || e.get<std::string>().empty()) fail(key, "an array of non-empty strings");
+    out.push_back(e.get<std::string>());
+  }
+  return out;
+}
+
+std::map<std::string, std::string> JsonObject::string_map(const std::string& key) const {
+  const nlohmann::json* v = get(key);
+  if (!v) return {};
+  if (!v->is_object()) fail(key, "an object of name -> name (strings)");
+  std::map<std::string, std::string> out;
+  for (auto it = v->begin(); it != v->end(); ++it) {
+    if (!it->is_string() || it->get<std::string>().empty())
+      throw InputError(reader_->file() + ": " + pointer(key) + "/" + pointer_token(it.key()) + ": expected a non-empty string");
+    out[it.key()] = it->get<std::string>();
+  }
+  return out;
+}
+
+bool JsonObject::is_object(const std::string& key) const {
+  const nlohmann::json* v = get(key);
+  return v != nullptr && v->is_object();
+}
+
+std::vector<std::string> JsonObject::keys() const {
+  std::vector<std::string> out;
+  if (value_ == nullptr) return out;
+  for (auto it = value_->begin(); it != value_->end(); ++it) out.push_back(it.key());
+  return out;
+}
+
 JsonObject JsonObject::object(const std::string& key) const {
   const nlohmann::json* v = get(key);
   if (v && !v->is_object()) fail(key, "an object { ... }");
-  return JsonObject(reader_, v, pointer_ + "/" + key);
+  return JsonObject(reader_, v, pointer(key));
 }
 
 std::vector<JsonObject> JsonObject::objects(const std::string& key) const {
@@ -179,8 +242,9 @@ std::vector<JsonObject> JsonObject::objects(const std::string& key) const {
   if (!v->is_array()) fail(key, "an array of objects");
   std::vector<JsonObject> out;
   for (size_t i = 0; i < v->size(); ++i) {
-    if (!(*v)[i].is_object()) fail(key + "/" + std::to_string(i), "an object { ... }");
-    out.emplace_back(reader_, &(*v)[i], pointer_ + "/" + key + "/" + std::to_string(i));
+    if (!(*v)[i].is_object())
+      throw InputError(reader_->file() + ": " + pointer(key) + "/" + std::to_string(i) + ": expected an object { ... }");
+    out.emplace_back(reader_, &(*v)[i], pointer(key) + "/" + std::to_string(i));
   }
   return out;
 }
@@ -188,7 +252,7 @@ std::vector<JsonObject> JsonObject::objects(const std::string& key) const {
 void JsonObject::reject_unknown_keys() const {
   if (value_ == nullptr) return;
   for (auto it = value_->begin(); it != value_->end(); ++it)
-    if (!seen_.count(it.key())) throw InputError(reader_->file() + ": " + pointer_ + "/" + it.key() + ": unknown key");
+    if (!seen_.count(it.key())) throw InputError(reader_->file() + ": " + pointer(it.key()) + ": unknown key");
 }
 
 }  // namespace synopsis

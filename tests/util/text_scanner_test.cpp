@@ -1,4 +1,4 @@
-#include "motion/text_scanner.h"
+#include "util/text_scanner.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -151,8 +151,8 @@ TEST_F(ReadTextFile, RefusesMissingEmptyBinaryAndOversizedFiles) {
   EXPECT_THAT(error_of([&] { read_text_file(write("nul.bvh", std::string("HIER\0ARCHY", 10))); }),
               HasSubstr("binary data (a NUL byte at offset 4)"));
   EXPECT_THAT(error_of([&] { read_text_file(write("ctrl.bvh", "ab\x01\x02\x03\x04")); }), HasSubstr("binary data"));
-  EXPECT_THAT(error_of([&] { read_text_file(write("big.bvh", std::string(100, 'a')), 99); }),
-              HasSubstr("more than the limit of 99"));
+  EXPECT_THAT(error_of([&] { read_text_file(write("big.bvh", std::string(100, 'a')), 99, "the limit is 99"); }),
+              HasSubstr("file is 100 bytes: the limit is 99"));
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "motion/text_scanner.h"
+#include "util/text_scanner.h"
 
 #include <charconv>
 #include <cmath>
@@ -9,16 +9,19 @@
 
 namespace synopsis {
 
-std::string read_text_file(const std::string& path, size_t max_bytes) {
+std::string read_text_file(const std::string& path, Limit size_limit) {
+  return read_text_file(path, limit(size_limit), over_limit(size_limit));
+}
+
+std::string read_text_file(const std::string& path, std::int64_t max_bytes, const std::string& limit_note) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
   if (ec || !std::filesystem::exists(status)) throw InputError(path, 0, 0, "no such file");
   if (std::filesystem::is_directory(status)) throw InputError(path, 0, 0, "is a directory, expected a file");
   const auto size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(path, 0, 0, "cannot read the file size");
-  if (size > max_bytes)
-    throw InputError(path, 0, 0, "file is " + std::to_string(size) + " bytes, more than the limit of " +
-                                     std::to_string(max_bytes));
+  if (size > static_cast<std::uintmax_t>(max_bytes))
+    throw InputError(path, 0, 0, "file is " + std::to_string(size) + " bytes: " + limit_note);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, 0, "cannot open the file for reading");
   std::string text(size, '\0');

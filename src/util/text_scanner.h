@@ -1,19 +1,25 @@
-// text_scanner.h — the shared reading layer of the mocap parsers.
+// text_scanner.h — the shared reading layer of the text formats (mocap, materials, settings).
 //
 // Mocap formats are line-oriented text with whitespace-separated tokens. TextScanner walks a whole
 // file one token at a time, remembering line and column, so every parser error can say exactly where
 // it happened. It accepts LF and CRLF, tabs and runs of blanks, and refuses binary data up front.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "util/limits.h"
+
 namespace synopsis {
 
 // Reads a whole file for a parser. Throws InputError when the file is missing, unreadable, larger
-// than max_bytes, empty, or not text (a NUL byte, or mostly non-printable bytes).
-std::string read_text_file(const std::string& path, size_t max_bytes = size_t{1} << 31);
+// than the size limit (limits.h: kFileBytes for clips and meshes, kSettingsBytes for settings),
+// empty, or not text (a NUL byte, or mostly non-printable bytes).
+std::string read_text_file(const std::string& path, Limit size_limit = Limit::kFileBytes);
+// The same with an explicit byte limit.
+std::string read_text_file(const std::string& path, std::int64_t max_bytes, const std::string& limit_note);
 
 struct Token {
   std::string_view text;  // empty at the end of the input
