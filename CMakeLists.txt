@@ -12,6 +12,31 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SYNOPSIS_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SYNOPSIS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer (leak checks on) for everything built here, and
+# tinyobjloader compiled from its header so that its parsing is checked too.
+option(SYNOPSIS_SANITIZE "Build with ASan + UBSan" OFF)
+# ThreadSanitizer instead (not with SYNOPSIS_SANITIZE).
+option(SYNOPSIS_TSAN "Build with ThreadSanitizer" OFF)
+# libFuzzer targets for every reader (fuzz/); needs clang. Instruments the libraries for coverage.
+option(SYNOPSIS_FUZZ "Build the libFuzzer targets (clang)" OFF)
+
+if(SYNOPSIS_SANITIZE AND SYNOPSIS_TSAN)
+  message(FATAL_ERROR "SYNOPSIS_SANITIZE and SYNOPSIS_TSAN exclude each other")
+endif()
+if(SYNOPSIS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SYNOPSIS_TSAN)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+endif()
+if(SYNOPSIS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SYNOPSIS_FUZZ needs clang: configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenImageIO REQUIRED)
@@ -76,7 +101,18 @@ synopsis_stage(embedding PUBLIC synopsis_affinity)
 synopsis_stage(selection PUBLIC synopsis_util Eigen3::Eigen)
 
 synopsis_stage(pipeline PUBLIC synopsis_embedding synopsis_selection)
-synopsis_stage(rig PUBLIC synopsis_motion PRIVATE tinyobjloader::tinyobjloader)
+# Sanitizer builds compile tinyobjloader's parser from its header, instrumented like the rest,
+# instead of linking Debian's shared library; the rig library then carries it.
+if(SYNOPSIS_SANITIZE OR SYNOPSIS_TSAN)
+  set(SYNOPSIS_TINYOBJ "")
+else()
+  set(SYNOPSIS_TINYOBJ tinyobjloader::tinyobjloader)
+endif()
+synopsis_stage(rig PUBLIC synopsis_motion PRIVATE ${SYNOPSIS_TINYOBJ})
+if(SYNOPSIS_SANITIZE OR SYNOPSIS_TSAN)
+  target_sources(synopsis_rig PRIVATE ${CMAKE_SOURCE_DIR}/fuzz/tinyobjloader_implementation.cpp)
+  target_include_directories(synopsis_rig SYSTEM PUBLIC $<TARGET_PROPERTY:tinyobjloader::tinyobjloader,INTERFACE_INCLUDE_DIRECTORIES>)
+endif()
 synopsis_stage(render PUBLIC synopsis_rig PRIVATE embree)
 synopsis_stage(scene PUBLIC synopsis_util)
 # The built-in materials are materials/default.txt itself, compiled in. An edit to it re-runs the
@@ -91,7 +127,7 @@ target_compile_definitions(synopsis_illustrate PRIVATE SYNOPSIS_LAYOUT_DIR="${CM
 synopsis_stage(io PUBLIC synopsis_illustrate PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO)
 if(TARGET io_tests)
   # The tests read what they wrote back: PNG and EXR through OpenImageIO, OBJ through tinyobjloader.
-  target_link_libraries(io_tests PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO tinyobjloader::tinyobjloader)
+  target_link_libraries(io_tests PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO ${SYNOPSIS_TINYOBJ})
 endif()
 if(TARGET illustrate_tests)
   target_link_libraries(illustrate_tests PRIVATE synopsis_io OpenImageIO::OpenImageIO)  # golden images
@@ -113,6 +149,12 @@ if(SYNOPSIS_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/tests/cli)
     add_dependencies(cli_tests synopsis)
     gtest_discover_tests(cli_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
   endif()
+endif()
+
+# Fuzz targets (fuzz/README.md): replayed over their corpora by the test suite, and libFuzzer
+# programs with SYNOPSIS_FUZZ.
+if(SYNOPSIS_BUILD_TESTS OR SYNOPSIS_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # The tool that derives the evaluation's annotated key moments (tests/annotations).
