@@ -42,6 +42,7 @@
 #include "cli/batch_picture.h"
 #include "cli/clip_options.h"
 #include "cli/commands.h"
+#include "illustrate/style_plan.h"
 #include "io/contact_sheet.h"
 #include "util/error.h"
 #include "util/parallel.h"
@@ -55,7 +56,6 @@ namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
 constexpr auto kCheckpoint = std::chrono::seconds(2);
-constexpr int kThumbnailWidth = 320, kThumbnailHeight = 180, kThumbnailSpp = 8;
 constexpr int kCellWidth = 240;  // the contact sheet's image boxes
 
 struct BatchCommand {
@@ -71,12 +71,7 @@ double seconds_since(Clock::time_point start) { return std::chrono::duration<dou
 // The scene every clip of the run shares (its clip is set per clip).
 SceneSpec base_scene(const BatchCommand& cmd) {
   SceneSpec s;
-  s.style = cmd.style;
-  if (cmd.style == "thumbnail") {  // section 7.3's icon size, whatever the style's own default
-    s.image.width = kThumbnailWidth;
-    s.image.height = kThumbnailHeight;
-    s.image.spp = kThumbnailSpp;
-  }
+  s.style = *find_style(cmd.style);
   if (cmd.width.has_value() != cmd.height.has_value()) throw InputError("batch: --width and --height go together");
   if (cmd.width) {
     s.image.width = *cmd.width;
@@ -230,10 +225,8 @@ void run_batch(const BatchCommand& cmd) {
                                : "shard " + std::to_string(shard.index) + " of " + std::to_string(shard.count) + ", " +
                                      std::to_string(n) + " of " + std::to_string(library.size()) + " clips");
   sheet.cell_width = kCellWidth;
-  sheet.cell_height = scene.image.width > 0 ? std::clamp(static_cast<int>(std::lround(static_cast<double>(kCellWidth) *
-                                                                                   scene.image.height / scene.image.width)),
-                                                     60, 480)
-                                        : kCellWidth * 9 / 16;
+  const StylePlan plan = plan_style(scene);
+  sheet.cell_height = std::clamp(static_cast<int>(std::lround(static_cast<double>(kCellWidth) * plan.height / plan.width)), 60, 480);
   write_contact_sheet(run.outdir / ("contact-sheet" + run.suffix + ".png"), cells, sheet);
 
   for (const BatchEntry& e : run.entries)
@@ -258,7 +251,7 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--style", state->style,
                   "thumbnail (the default: 320 x 180, 8 spp), strobe, plain, expanded, strip, rows, panels or segments "
                   "(see synopsis render)")
-      ->check(CLI::IsMember({"thumbnail", "strobe", "plain", "expanded", "strip", "rows", "panels", "segments"}))
+      ->check(CLI::IsMember(style_names()))
       ->capture_default_str();
   cmd->add_option("--jobs", state->jobs, "Clips rendered at once; the output does not depend on it")
       ->check(CLI::Range(1, 256))
@@ -269,7 +262,8 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--width", state->width, "Picture width in pixels (with --height)")->check(up_to_limit(8, Limit::kImageSide));
   cmd->add_option("--height", state->height, "Picture height in pixels (with --width)")->check(up_to_limit(8, Limit::kImageSide));
   cmd->add_option("--spp", state->spp, "Samples per pixel")->check(up_to_limit(1, Limit::kSpp));
-  cmd->add_option("--poses", state->poses, "Number of key poses (default 7)")->check(CLI::Range(1, 64));
+  cmd->add_option("--poses", state->poses, "Number of key poses (the style's own by default: thumbnail 3, see synopsis render)")
+      ->check(CLI::Range(1, 64));
   cmd->add_option("--seed", state->seed, "Sampling seed")->check(CLI::NonNegativeNumber);
   cmd->add_option("--threads", state->threads, "Worker threads in all (0 = all cores), shared by the jobs; the output does not depend on it")
       ->check(CLI::NonNegativeNumber)

@@ -1,4 +1,6 @@
 #include "cli/batch_picture.h"
+
+#include "illustrate/style_plan.h"
 #include "cli/picture_metadata.h"
 
 #include <algorithm>
@@ -52,11 +54,12 @@ std::string settings_fingerprint(const SceneSpec& s, const AspectOptions& a) {
     if (const auto& m = a.weight_overrides.per_aspect[static_cast<size_t>(kind)]; !m.empty()) weights[aspect_name(kind)] = m;
   J j;
   j["synopsis"] = SYNOPSIS_VERSION;
-  j["style"] = s.style;
-  j["size"] = s.image.width > 0 ? J{s.image.width, s.image.height} : J("style default");
-  j["spp"] = s.image.spp;
+  const StylePlan plan = plan_style(s);
+  j["style"] = style_name(plan.style);
+  j["size"] = J{plan.width, plan.height};
+  j["spp"] = plan.spp;
   j["seed"] = s.image.seed;
-  j["poses"] = s.selection.poses;
+  j["poses"] = plan.poses;
   j["method"] = s.selection.method;
   j["analysis"] = {{"rate", a.analysis_rate},          {"keep_reference_frame", a.keep_reference_frame},
                    {"smooth", a.smooth},               {"loess_bandwidth", a.loess_bandwidth},

@@ -47,7 +47,22 @@ void run_eval(const EvalCommand& cmd) {
     throw InputError("--split: expected all, development or test");
 
   nlohmann::json report = nlohmann::json::array();
-  std::printf("tolerance %.3f s, k = moments + 2; hits = moments caught one to one\n\n", tolerance);
+  std::printf("tolerance %.3f s, k = moments + 2; hits = moments caught one to one\n", tolerance);
+  // A setting is given to the methods that use it (pipeline/key_poses.h method_uses), and the
+  // table says which those are.
+  const auto applies = [&](MethodSetting setting) {
+    std::string names;
+    for (KeyPoseMethod m : methods)
+      if (method_uses(m, setting)) names += (names.empty() ? "" : ", ") + std::string(key_pose_method_name(m));
+    return names;
+  };
+  const bool dims = cmd.key_poses.embedding.dims > 0, windows = cmd.key_poses.delta_seconds > 0 || cmd.key_poses.gamma_seconds > 0;
+  if ((dims && applies(MethodSetting::kDims).empty()) || (windows && applies(MethodSetting::kSelection).empty()))
+    throw InputError(std::string("eval: no method scored uses ") + (dims && applies(MethodSetting::kDims).empty() ? "--dims" : "--delta / --gamma") +
+                     "; add a method that does (--methods)");
+  if (dims) std::printf("dims %d: for %s\n", cmd.key_poses.embedding.dims, applies(MethodSetting::kDims).c_str());
+  if (windows) std::printf("delta / gamma: for %s\n", applies(MethodSetting::kSelection).c_str());
+  std::printf("\n");
   std::printf("%-44s %-5s %4s", "clip", "split", "M");
   for (KeyPoseMethod m : methods) std::printf(" %9s", key_pose_method_name(m));
   std::printf(" %9s\n", "random");
@@ -66,6 +81,8 @@ void run_eval(const EvalCommand& cmd) {
     for (KeyPoseMethod m : methods) {
       KeyPoseOptions options = cmd.key_poses;
       options.method = m;
+      if (!method_uses(m, MethodSetting::kDims)) options.embedding.dims = 0;
+      if (!method_uses(m, MethodSetting::kSelection)) options.delta_seconds = options.gamma_seconds = 0.0;
       options.aspects = cmd.analysis.resolve();
       options.selection.poses = k;
       const auto start = std::chrono::steady_clock::now();

@@ -19,7 +19,7 @@ std::vector<int> pose_values(const StrobeReport& report, int PoseReport::*field)
 ImageMetadata picture_metadata(const RenderJobResult& r, const std::string& clip, const ImageMetadata& extra) {
   const std::vector<int> frames = pose_values(r.report, &PoseReport::frame), ranks = pose_values(r.report, &PoseReport::rank);
   ImageMetadata m = {{"synopsis:clip", clip},
-                     {"synopsis:style", r.scene.style},
+                     {"synopsis:style", style_name(r.plan.style)},
                      {"synopsis:frames", list_text(frames)},
                      {"synopsis:ranks", list_text(ranks)}};
   m.insert(m.end(), extra.begin(), extra.end());

@@ -46,16 +46,13 @@ SceneSpec scene_of(const RenderCommand& cmd) {
   if (!cmd.asf.empty()) s.asf = cmd.asf;
   if (cmd.scale) s.scale = *cmd.scale;
   if (!cmd.method.empty()) s.selection.method = cmd.method;
-  if (!cmd.style.empty() && cmd.style != s.style) {
-    // The scene's size was chosen for its own style; another style brings its own size.
-    s.style = cmd.style;
-    s.image.width = s.image.height = 0;
-  }
+  if (!cmd.style.empty()) s = with_style(std::move(s), *find_style(cmd.style));
   if (cmd.poses) s.selection.poses = *cmd.poses;
   // One side given on the command line keeps the scene's proportions.
   if (cmd.width.has_value() != cmd.height.has_value() && s.image.width > 0 && s.image.height > 0) {
-    if (cmd.width) s.image.height = std::clamp(static_cast<int>(std::lround(1.0 * s.image.height * *cmd.width / s.image.width)), 8, 16384);
-    else s.image.width = std::clamp(static_cast<int>(std::lround(1.0 * s.image.width * *cmd.height / s.image.height)), 8, 16384);
+    const int side = int_limit(Limit::kImageSide);
+    if (cmd.width) s.image.height = std::clamp(static_cast<int>(std::lround(1.0 * s.image.height * *cmd.width / s.image.width)), 8, side);
+    else s.image.width = std::clamp(static_cast<int>(std::lround(1.0 * s.image.width * *cmd.height / s.image.height)), 8, side);
   }
   if (cmd.width) s.image.width = *cmd.width;
   if (cmd.height) s.image.height = *cmd.height;
@@ -122,9 +119,9 @@ nlohmann::json report_json(const RenderJobResult& r, double seconds) {
     j["layout"] = {{"energy_before", r.layout->energy_before}, {"energy_after", r.layout->energy_after},
                    {"overlap_before", r.layout->overlap_before}, {"overlap_after", r.layout->overlap_after}};
   j["clip"] = r.clip.path;
-  j["style"] = r.scene.style;
+  j["style"] = style_name(r.plan.style);
   j["method"] = r.scene.selection.method;
-  j["spp"] = r.scene.image.spp;
+  j["spp"] = r.plan.spp;
   const RenderStats& st = r.stats;
   j["render"] = {{"rays", st.rays()}, {"seconds", st.total_seconds},
                  {"rays_per_second", st.total_seconds > 0 ? static_cast<double>(st.rays()) / st.total_seconds : 0.0}};
@@ -165,7 +162,7 @@ void run_render(RenderCommand& cmd) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!scene.report.empty()) write_file_atomically(scene.report, report_json(r, seconds).dump(2) + "\n");
   std::printf("%s: %s, %zu key poses (frames %s), %dx%d, %d spp, overlap %.3f, %.2f s\n", scene.output.c_str(),
-              r.scene.style.c_str(), r.report.poses.size(), list_text(pose_values(r.report, &PoseReport::frame)).c_str(), r.page.width, r.page.height, r.scene.image.spp,
+              style_name(r.plan.style), r.report.poses.size(), list_text(pose_values(r.report, &PoseReport::frame)).c_str(), r.page.width, r.page.height, r.plan.spp,
               r.report.total_overlap, seconds);
 }
 
@@ -179,13 +176,15 @@ void add_render_command(CLI::App& app) {
                   "Picture to write: .png (8-bit sRGB), .exr (linear, with depth, ids, normals), .pdf or .svg (vector marks)");
   cmd->add_option("--report", state->report, "Write a JSON report: pose boxes, coverage and overlaps");
   cmd->add_option("--obj", state->obj, "Also write the posed meshes as OBJ (+ MTL with per-rank materials)");
-  cmd->add_option("--poses", state->poses, "Number of key poses (default 7, or the scene's)")->check(CLI::Range(1, 64));
+  cmd->add_option("--poses", state->poses,
+                  "Number of key poses (the style's own by default: 7, thumbnail 3, segments 4 a view, rows and panels theirs)")
+      ->check(CLI::Range(1, 64));
   cmd->add_option("--method", state->method, "rmds|mds|classical|pca|raw|uniform|simplify|kmedoids");
   cmd->add_option("--style", state->style,
                   "strobe (poses placed by their silhouettes, the default), plain (all K as ranked), expanded (occluding "
                   "poses moved apart), thumbnail, strip (storyboard), rows (the hierarchy), panels (a comic page from "
                   "--layout), segments (one view per part of a winding path)")
-      ->check(CLI::IsMember({"strobe", "plain", "expanded", "thumbnail", "strip", "rows", "panels", "segments"}));
+      ->check(CLI::IsMember(style_names()));
   cmd->add_option("--layout", state->layout, "panels: a template in layout/ (e.g. grid-2x2, strip-4, page-3rows) or a layout file");
   cmd->add_option("--rows", state->rows, "rows: poses per row (default 3 5 7)")->check(CLI::Range(1, 64));
   cmd->add_option("--segments", state->segments, "segments: at most this many views (default 4)")->check(CLI::Range(1, 16));

@@ -22,27 +22,19 @@ struct Probe {
   std::vector<std::uint64_t> masks;  // the poses' bits only
 };
 
-Probe probe_pass(const StyleInputs& in, const Clip& clip, const std::vector<KeyPose>& poses, const SceneSpec& scene) {
-  SceneSpec probe = scene;
-  probe.image.width = kProbeWidth;
-  probe.image.height = std::max(8, static_cast<int>(std::lround(static_cast<double>(scene.image.height) * probe.image.width /
-                                                                scene.image.width)));
-  probe.image.spp = 1;
-  probe.outline = false;
+Probe probe_pass(const StyleInputs& in, const Clip& clip, const std::vector<KeyPose>& poses, const SceneSpec& scene,
+                 const StylePlan& plan) {
+  const PictureSettings probe{kProbeWidth, std::max(8, static_cast<int>(std::lround(static_cast<double>(plan.height) * kProbeWidth / plan.width))), 1, false};
   Probe p;
   StrobeSetup setup;
   setup.props = in.props;
-  p.scene = build_strobe(clip, poses, in.rig, probe, in.materials, std::move(setup));
+  p.scene = build_strobe(clip, poses, in.rig, scene, probe, in.materials, std::move(setup));
   p.frame = render(p.scene.world, p.scene.camera, p.scene.options);
   p.masks = pose_masks(p.frame, static_cast<int>(poses.size()));
   return p;
 }
 
-std::vector<PoseDecision> compose(const Probe& p, int candidates, int requested, const SceneSpec& scene) {
-  CompositionOptions c;
-  c.opaque_overlap = scene.opaque_overlap;
-  c.hide_limit = scene.hide_limit;
-  c.extra_poses = scene.extra_poses;
+std::vector<PoseDecision> compose(const Probe& p, int candidates, int requested, const CompositionOptions& c) {
   return compose_strobe(p.masks, p.frame.width, p.frame.height, candidates, requested, c);
 }
 
@@ -81,17 +73,16 @@ std::vector<Eigen::Vector3f> expand(const Probe& p, const std::vector<KeyPose>& 
 
 }  // namespace
 
-OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const SceneSpec& scene) {
+OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const SceneSpec& scene, const StylePlan& plan) {
   OnePicture out;
-  KeyPoseOptions options = key_pose_options(scene, in.aspects);
-  const bool thumbnail = scene.style == "thumbnail";
-  if (thumbnail) options.selection.poses = scene.thumbnail_poses;
-  const int requested = options.selection.poses;
-  const bool strobe = scene.style == "strobe";
-  if (strobe) {  // the extra candidates, as many as the clip and the picture allow
+  KeyPoseOptions options = key_pose_options(scene, in.aspects, plan.poses);
+  const bool thumbnail = plan.style == Style::kThumbnail;
+  const int requested = plan.poses;
+  const bool strobe = plan.style == Style::kStrobe;
+  if (plan.composition.extra_poses > 0) {  // the extra candidates, as many as the clip and the picture allow
     const int frames = static_cast<int>(analysis_file_frames(clip.skeleton, clip.motion, in.aspects).size());
     const int room = std::min(frames, kMaxInstances - static_cast<int>(in.props.size())) - requested;
-    options.selection.poses += std::clamp(room, 0, scene.extra_poses);
+    options.selection.poses += std::clamp(room, 0, plan.composition.extra_poses);
   }
   out.key_poses = find_key_poses(clip, options);
   const std::vector<KeyPose>& candidates = out.key_poses.poses;
@@ -99,9 +90,9 @@ OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const Sce
   StrobeSetup setup;
   setup.props = in.props;
   if (strobe || thumbnail) {
-    const Probe p = probe_pass(in, clip, candidates, scene);
+    const Probe p = probe_pass(in, clip, candidates, scene, plan);
     out.stats += p.frame.stats;
-    out.decisions = compose(p, static_cast<int>(candidates.size()), requested, scene);
+    out.decisions = compose(p, static_cast<int>(candidates.size()), requested, plan.composition);
     shown.clear();
     for (PoseDecision& d : out.decisions) {
       // A thumbnail keeps only rank 1 opaque: the rest are its low-contrast ghosts (Figure 13).
@@ -111,9 +102,9 @@ OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const Sce
       setup.opaque.push_back(d.state == PoseState::kOpaque);
     }
   }
-  if (scene.style == "expanded") {
+  if (plan.style == Style::kExpanded) {
     ExpandedLayoutReport layout;
-    const Probe p = probe_pass(in, clip, candidates, scene);
+    const Probe p = probe_pass(in, clip, candidates, scene, plan);
     out.stats += p.frame.stats;
     setup.shifts = expand(p, candidates, &layout);
     out.layout = layout;
@@ -123,7 +114,8 @@ OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const Sce
     for (const KeyPose& p : shown) first = std::min(first, p.frame), last = std::max(last, p.frame);
     setup.track = floor_path(clip, first, last, 0.0f);
   }
-  RenderedStrobe picture = render_strobe(clip, shown, in.rig, scene, in.materials, std::move(setup), in.tally.on_tile());
+  const PictureSettings settings{plan.width, plan.height, plan.spp, scene.outline};
+  RenderedStrobe picture = render_strobe(clip, shown, in.rig, scene, settings, in.materials, std::move(setup), in.tally.on_tile());
   out.stats += picture.frame.stats;
   if (out.layout) out.layout->overlap_after = picture.report.total_overlap;
   out.panel.rect = {0, 0, picture.frame.width, picture.frame.height};

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "illustrate/cues.h"
 #include "illustrate/strobe.h"
 #include "render/framing.h"
 #include "util/error.h"
@@ -11,12 +12,18 @@
 namespace synopsis {
 
 std::vector<Camera> panel_cameras(const Clip& clip, const std::vector<KeyPose>& poses,
-                                  const std::vector<TriangleMesh>& meshes, const SceneSpec& scene, float aspect) {
+                                  const std::vector<TriangleMesh>& meshes, const SceneSpec& scene, float aspect,
+                                  const std::vector<Eigen::Vector3f>& dots) {
   SYNOPSIS_CHECK(meshes.size() == poses.size() && !poses.empty());
+  SYNOPSIS_CHECK(dots.empty() || dots.size() == poses.size());
   if (const std::optional<Camera> fixed = fixed_camera(scene.camera)) return std::vector<Camera>(poses.size(), *fixed);
-  FramingRequest request = strobe_framing(clip, poses, meshes, scene);
-  request.aspect = aspect;
-  const Eigen::Vector3f right = frame_motion(request).motion_axis;
+  FramingRequest request = strobe_framing(clip, poses, meshes, scene, aspect);
+  const Framing view = frame_motion(request);
+  const Eigen::Vector3f right = view.motion_axis;
+  // The cue runs on the floor in front of the figures (cues.h): each panel frames its pose's dot
+  // there too, so the path is in the picture whatever the panel's shape.
+  Eigen::Vector3f towards(-view.camera.forward.x(), 0.0f, -view.camera.forward.z());
+  towards = towards.norm() > 1e-4f ? Eigen::Vector3f(towards.normalized() * track_lead(view.camera, meshes)) : Eigen::Vector3f::Zero();
   std::vector<float> centres;
   request.points.clear();
   for (const TriangleMesh& mesh : meshes) {
@@ -26,6 +33,7 @@ std::vector<Camera> panel_cameras(const Clip& clip, const std::vector<KeyPose>& 
     centres.push_back(centre);
     for (const Eigen::Vector3f& v : mesh.positions) request.points.push_back(v - centre * right);
   }
+  for (size_t i = 0; i < dots.size(); ++i) request.points.push_back(dots[i] + towards - centres[i] * right);
   const Camera stacked = frame_motion(request).camera;
   std::vector<Camera> cameras(poses.size(), stacked);
   // Perspective frames the stack centred in angle, not each pose: centre each in its panel

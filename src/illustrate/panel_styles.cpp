@@ -10,51 +10,21 @@
 #include "illustrate/styles.h"
 #include "scene/layout_file.h"
 #include "util/error.h"
-#include "util/limits.h"
 
 namespace synopsis {
 
 namespace {
 
-// The style's template and how many poses it shows.
-struct PanelTemplate {
-  PageTemplate layout;
-  int poses = 0;
-};
-
-PanelTemplate panel_template(const SceneSpec& spec) {
-  PanelTemplate p;
-  if (spec.style == "panels") {
-    p.layout = read_layout_file(find_layout(spec.layout, SYNOPSIS_LAYOUT_DIR));
-    p.poses = static_cast<int>(p.layout.panels.size());
-    return p;
-  }
-  if (spec.style == "strip") {
-    p.poses = spec.selection.poses;
-    p.layout = grid_template(1, p.poses);
-    p.layout.caption.text = "#{rank} \u00b7 {time} s";
-  } else {
-    p.poses = spec.rows.back();
-    if (static_cast<std::int64_t>(spec.rows.size()) * p.poses > limit(Limit::kPanels))
-      throw InputError("rows: " + std::to_string(spec.rows.size()) + " rows of " + std::to_string(p.poses) +
-                       " columns are too many panels: " + over_limit(Limit::kPanels));
-    p.layout = grid_template(static_cast<int>(spec.rows.size()), p.poses);
-    p.layout.caption.text = "#{rank}";
-  }
-  p.layout.page.margin = kPageMargin;
-  return p;
-}
-
 // For each panel of the template, the pose it shows: an index into `by_time`, or -1 for a panel
 // left empty. Rows: row r shows the poses ranked within rows[r], each in its column.
-std::vector<int> pose_of_panel(const SceneSpec& spec, const std::vector<KeyPose>& by_time) {
+std::vector<int> pose_of_panel(const StylePlan& plan, const std::vector<KeyPose>& by_time) {
   std::vector<int> panels;
   const int n = static_cast<int>(by_time.size());
-  if (spec.style != "rows") {
+  if (plan.style != Style::kRows) {
     for (int t = 0; t < n; ++t) panels.push_back(t);
     return panels;
   }
-  for (const int count : spec.rows)
+  for (const int count : plan.rows)
     for (int t = 0; t < n; ++t) panels.push_back(by_time[static_cast<size_t>(t)].rank <= count ? t : -1);
   return panels;
 }
@@ -63,44 +33,35 @@ PageRect page_rect(const PixelRect& r) { return {r.x, r.y, r.width, r.height}; }
 
 }  // namespace
 
-void render_pose_panels(const StyleInputs& in, RenderJobResult* r) {
-  SceneSpec& spec = r->scene;
-  PanelTemplate sizing = panel_template(spec);
-  const bool generated = spec.style != "panels";
-  SceneSpec unsized = spec;
-  unsized.image.width = unsized.image.height = 0;
-  const std::pair<int, int> own{sizing.layout.page.width, sizing.layout.page.height};
-  const auto [width, height] = style_size(unsized, sizing.poses, own);
-  std::tie(spec.image.width, spec.image.height) = style_size(spec, sizing.poses, own);
-  // A page drawn at another size than its own keeps its proportions: margins, gutters, fonts
-  // and borders scale with it.
-  const double factor = std::min(static_cast<double>(spec.image.width) / width, static_cast<double>(spec.image.height) / height);
-  sizing.layout = scaled_template(sizing.layout, std::clamp(factor, 0.3, 4.0));
-  PagePlacement placement = place_page(sizing.layout, spec.image.width, spec.image.height);
-  if (generated) {  // rounding each edge can leave a panel a pixel narrower: one size for all
+void render_pose_panels(const StyleInputs& in, const StylePlan& plan, RenderJobResult* r) {
+  const SceneSpec& spec = r->scene;
+  SYNOPSIS_CHECK(plan.layout.has_value());
+  const PageTemplate& layout = *plan.layout;
+  PagePlacement placement = place_page(layout, plan.width, plan.height);
+  if (plan.style != Style::kPanels) {  // rounding each edge can leave a panel a pixel narrower: one size for all
     int w = placement.panels.front().image.width, h = placement.panels.front().image.height;
     for (const PanelPlace& place : placement.panels) w = std::min(w, place.image.width), h = std::min(h, place.image.height);
     for (PanelPlace& place : placement.panels) place.image.width = w, place.image.height = h;
   }
 
-  KeyPoseOptions options = key_pose_options(spec, in.aspects);
-  options.selection.poses = sizing.poses;
-  r->key_poses = find_key_poses(r->clip, options);
+  r->key_poses = find_key_poses(r->clip, key_pose_options(spec, in.aspects, plan.poses));
   std::vector<KeyPose> by_time = r->key_poses.poses;
   std::stable_sort(by_time.begin(), by_time.end(), [](const KeyPose& a, const KeyPose& b) { return a.frame < b.frame; });
-  const std::vector<int> shows = pose_of_panel(spec, by_time);
-  const PageTemplate& layout = sizing.layout;
+  const std::vector<int> shows = pose_of_panel(plan, by_time);
   std::vector<int> frames;
   for (const KeyPose& k : by_time) frames.push_back(k.frame);
   const std::vector<TriangleMesh> meshes = pose_frames(in.rig, r->clip.skeleton, r->clip.motion, frames);
   const float floor = strobe_floor_height(r->clip, by_time, meshes);
   const std::vector<Eigen::Vector3f> path = floor_path(r->clip, frames.front(), frames.back(), floor);
+  std::vector<Eigen::Vector3f> dots;  // under each pose, for a cue
+  if (spec.trajectory || spec.arrow)
+    for (const int f : frames) dots.push_back(path[static_cast<size_t>(f - frames.front())]);
 
-  r->page.width = spec.image.width;
-  r->page.height = spec.image.height;
+  r->page.width = plan.width;
+  r->page.height = plan.height;
   r->page.background = layout.page.background;
   r->page.alpha = spec.image.alpha;
-  add_title(layout, placement, r->clip.path, spec.style, &r->page);
+  add_title(layout, placement, r->clip.path, style_name(plan.style), &r->page);
   std::set<std::tuple<int, int, int>> renders;  // (pose, width, height): what will be rendered
   std::int64_t pixels = 0;
   for (size_t k = 0; k < placement.panels.size(); ++k)
@@ -116,7 +77,7 @@ void render_pose_panels(const StyleInputs& in, RenderJobResult* r) {
     const PageRect rect = page_rect(place.image);
     std::vector<Camera>& shot = cameras[{rect.width, rect.height}];
     if (shot.empty())
-      shot = panel_cameras(r->clip, by_time, meshes, spec, static_cast<float>(rect.width) / static_cast<float>(rect.height));
+      shot = panel_cameras(r->clip, by_time, meshes, spec, static_cast<float>(rect.width) / static_cast<float>(rect.height), dots);
     PanelResult panel;
     panel.rect = rect;
     Frame frame;
@@ -128,16 +89,14 @@ void render_pose_panels(const StyleInputs& in, RenderJobResult* r) {
       panel.scene.camera = same.scene.camera;
       frame = r->page.panels[done->second].frame;
     } else {
-      SceneSpec one = spec;
-      one.image.width = rect.width;
-      one.image.height = rect.height;
+      const PictureSettings one{rect.width, rect.height, plan.spp, spec.outline};
       StrobeSetup setup;
       setup.props = in.props;
       setup.camera = shot[static_cast<size_t>(t)];
       setup.floor_height = floor;
       setup.opaque = {true};
       RenderedStrobe picture =
-          render_strobe(r->clip, {by_time[static_cast<size_t>(t)]}, in.rig, one, in.materials, std::move(setup), in.tally.on_tile());
+          render_strobe(r->clip, {by_time[static_cast<size_t>(t)]}, in.rig, spec, one, in.materials, std::move(setup), in.tally.on_tile());
       r->stats += picture.frame.stats;
       rendered[key] = r->panels.size();
       panel.scene = std::move(picture.scene);
@@ -156,7 +115,7 @@ void render_pose_panels(const StyleInputs& in, RenderJobResult* r) {
     }
     const KeyPose& pose = by_time[static_cast<size_t>(t)];
     add_caption(place, {r->clip.path, pose.frame, pose.time, pose.rank, static_cast<int>(k) + 1,
-                        static_cast<int>(placement.panels.size()), spec.style},
+                        static_cast<int>(placement.panels.size()), style_name(plan.style)},
                 layout.caption, &r->page);
     r->panels.push_back(std::move(panel));
   }

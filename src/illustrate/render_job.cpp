@@ -50,35 +50,22 @@ StrobeReport page_report(const Page& page, const std::vector<PanelResult>& panel
 
 }  // namespace
 
-KeyPoseOptions key_pose_options(const SceneSpec& scene, const AspectOptions& aspects) {
+KeyPoseOptions key_pose_options(const SceneSpec& scene, const AspectOptions& aspects, int poses) {
   KeyPoseOptions o;
   o.method = parse_key_pose_method(scene.selection.method);
   o.aspects = aspects;
   o.embedding.dims = scene.selection.dims;
-  o.selection.poses = scene.selection.poses;
+  o.selection.poses = poses;
   o.prior_frames = scene.selection.priors;
   o.delta_seconds = scene.selection.delta;
   o.gamma_seconds = scene.selection.gamma;
   return o;
 }
 
-std::pair<int, int> style_size(const SceneSpec& scene, int poses, std::pair<int, int> own) {
-  if (scene.style == "thumbnail") own = {320, 180};
-  if (scene.style == "strip") own = {std::min(16384, 240 * poses + 2 * kPageMargin), 420};
-  if (scene.style == "rows")
-    own = {std::min(16384, 200 * scene.rows.back() + 2 * kPageMargin), 300 * static_cast<int>(scene.rows.size()) + 2 * kPageMargin};
-  if (scene.style == "segments") own = {1600, 900};
-  const int w = scene.image.width, h = scene.image.height;
-  if (w > 0 && h > 0) return {w, h};
-  // One side given: the other keeps the style's proportions.
-  if (w > 0) return {w, std::clamp(static_cast<int>(std::lround(static_cast<double>(w) * own.second / own.first)), 8, 16384)};
-  if (h > 0) return {std::clamp(static_cast<int>(std::lround(static_cast<double>(h) * own.first / own.second)), 8, 16384), h};
-  return own;
-}
-
 RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspects, const JobProgress& progress) {
   RenderJobResult r;
   r.scene = spec;
+  r.plan = plan_style(spec);  // before anything is read: a refused request costs nothing
   LoadOptions load;
   load.scale = spec.scale;
   load.asf_path = spec.asf;
@@ -89,32 +76,33 @@ RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspec
                                                                      : make_mannequin(r.clip.skeleton));
   PixelTally tally(progress);
   const StyleInputs in{*r.rig, materials, props, aspects, tally};
-  const std::string& style = spec.style;
-  if (style == "strip" || style == "rows" || style == "panels") {
-    render_pose_panels(in, &r);
-  } else if (style == "segments") {
-    render_segments(in, &r);
-  } else {
-    const auto [width, height] = style_size(spec, spec.selection.poses);
-    r.scene.image.width = width;
-    r.scene.image.height = height;
-    if (style == "thumbnail" && spec.image.width == 0 && spec.image.height == 0) r.scene.image.spp = std::min(spec.image.spp, 8);
-    tally.expect(static_cast<std::int64_t>(width) * height);
-    OnePicture one = render_one_picture(in, r.clip, r.scene);
-    r.key_poses = std::move(one.key_poses);
-    r.decisions = std::move(one.decisions);
-    r.layout = one.layout;
-    r.stats = one.stats;
-    r.page.width = width;
-    r.page.height = height;
-    r.page.background = spec.background;
-    r.page.alpha = spec.image.alpha;
-    if (spec.trajectory || spec.arrow) {
-      const std::vector<PageMark> cues = pose_cues(r.clip, one.panel, spec);
-      r.page.marks.insert(r.page.marks.end(), cues.begin(), cues.end());
+  switch (r.plan.style) {
+    case Style::kStrip:
+    case Style::kRows:
+    case Style::kPanels: render_pose_panels(in, r.plan, &r); break;
+    case Style::kSegments: render_segments(in, r.plan, &r); break;
+    case Style::kStrobe:
+    case Style::kPlain:
+    case Style::kExpanded:
+    case Style::kThumbnail: {
+      tally.expect(static_cast<std::int64_t>(r.plan.width) * r.plan.height);
+      OnePicture one = render_one_picture(in, r.clip, spec, r.plan);
+      r.key_poses = std::move(one.key_poses);
+      r.decisions = std::move(one.decisions);
+      r.layout = one.layout;
+      r.stats = one.stats;
+      r.page.width = r.plan.width;
+      r.page.height = r.plan.height;
+      r.page.background = r.plan.background;
+      r.page.alpha = spec.image.alpha;
+      if (spec.trajectory || spec.arrow) {
+        const std::vector<PageMark> cues = pose_cues(r.clip, one.panel, spec);
+        r.page.marks.insert(r.page.marks.end(), cues.begin(), cues.end());
+      }
+      r.page.panels.push_back({one.panel.rect, std::move(one.frame)});
+      r.panels.push_back(std::move(one.panel));
+      break;
     }
-    r.page.panels.push_back({one.panel.rect, std::move(one.frame)});
-    r.panels.push_back(std::move(one.panel));
   }
   r.report = page_report(r.page, r.panels);
   return r;

@@ -5,39 +5,36 @@
 // the strobe (strobe.h), renders it and measures it. Nothing is written: the caller decides where
 // the picture, the report and the meshes go, so a failure leaves no half-written output.
 //
-// Styles (the picture is width x height whatever the style; a scene that gives no size gets the
-// style's default, style_size()):
-//   plain     the K ranked poses as they are, each with its rank's material. 1280 x 720.
+// Styles (style_plan.h decides each one's pose count, size, samples and settings, and refuses
+// what a style would not honour, before anything is read or rendered):
+//   plain     the K ranked poses as they are, each with its rank's material.
 //   strobe    digital strobing (composition.h): the ranking is extended by extra_poses
 //             candidates (the first K of it are the K-pose answer: rankings nest), all candidates
 //             are rendered once at low resolution (320 pixels wide whatever the final size, so
 //             the verdicts do not change with it; one sample, no ink) for their silhouettes, the
 //             composition keeps, drops or ghosts each, and the kept poses are framed anew and
 //             rendered: opaque ones at full opacity in their rank's colour, ghosts with their
-//             rank's material. 1280 x 720.
+//             rank's material.
 //   expanded  the spatially expanded layout (expanded_layout.h): the K poses' silhouettes from
 //             the same kind of pass give their ellipses; annealing (horizontal moves only, time
 //             order left to right, gap 0) finds new places; each pose is moved in 3-D along the
 //             camera's right by its offset times the pixel size at its depth (so it stays on the
 //             floor and its shadow and lighting stay right), then framed anew and rendered.
-//   thumbnail section 7.3 / Figure 13: rank 1 opaque and the next thumbnail_poses - 1 ranks as
-//             low-contrast ghosts (the composition still leaves out one that would bury rank 1);
-//             thumbnail_poses 1 is the first-selected pose alone. 320 x 180, at most 8 spp.
+//   thumbnail section 7.3 / Figure 13: rank 1 opaque and the next K - 1 ranks as low-contrast
+//             ghosts (the composition still leaves out one that would bury rank 1); K = 1 is
+//             the first-selected pose alone.
 //   strip     a storyboard: the K poses in time order, one panel each, side by side, with the
 //             same view and scale in every panel (panel_camera.h) and a caption (rank, time).
-//             240 x 420 a panel.
 //   rows      the hierarchy of Figure 5: one row per entry of `rows` (3, 5, 7), row r showing the
 //             first rows[r] ranked poses; every pose keeps its column (its place in time among
 //             the largest row's poses), so the rows read as the binary partition of the clip
-//             the selection made. 7 x 200 by 3 x 300 by default.
+//             the selection made.
 //   panels    a comic page from a layout template (scene/layout_file.h): as many poses as the
-//             template has panels, in time order, captions and title from the template. The
-//             template's page size.
+//             template has panels, in time order, captions and title from the template.
 //   segments  Figure 8: the clip cut at turns and stops of its path (segmentation.h), each
-//             part's own key poses as a strobe in its own panel and view, the part's path drawn
+//             part's own K key poses as a strobe in its own panel and view, the part's path drawn
 //             in front of the figures with its number at the start and the next one's at the
 //             end, and a last panel with the whole path from above, numbered the same way.
-//             1600 x 900.
 // Direction cues (trajectory, arrow; cues.h) are drawn in every style that asks for them; the
 // segments always draw theirs.
 //
@@ -53,6 +50,7 @@
 #include "illustrate/page.h"
 #include "illustrate/segmentation.h"
 #include "illustrate/strobe.h"
+#include "illustrate/style_plan.h"
 #include "motion/clip.h"
 #include "pipeline/key_poses.h"
 #include "render/frame.h"
@@ -75,7 +73,8 @@ struct PanelResult {
 
 struct RenderJobResult {
   Clip clip;
-  SceneSpec scene;                      // as rendered: the style's size filled in
+  SceneSpec scene;                      // as asked
+  StylePlan plan;                       // as rendered: the style's decisions (style_plan.h)
   KeyPoseResult key_poses;              // every candidate (strobe: K + extra_poses); segments: none
   std::vector<PoseDecision> decisions;  // strobe and thumbnail: one per candidate; otherwise empty
   std::optional<ExpandedLayoutReport> layout;  // expanded only
@@ -88,14 +87,9 @@ struct RenderJobResult {
   RenderStats stats;    // summed over every render, probes included
 };
 
-// The picture size of a scene: its own if it gives both sides; one side and the style's
-// proportions if it gives one; else the style's own (`own` for a style without a fixed size:
-// panels pass their template's page). `poses`: the strip's panel count.
-std::pair<int, int> style_size(const SceneSpec& scene, int poses, std::pair<int, int> own = {1280, 720});
-
-// The key-pose options a scene asks for (the aspects come from the caller: they are analysis
-// settings, not scene settings).
-KeyPoseOptions key_pose_options(const SceneSpec& scene, const AspectOptions& aspects);
+// The key-pose options a scene asks for, for `poses` poses (the aspects come from the caller:
+// they are analysis settings, not scene settings).
+KeyPoseOptions key_pose_options(const SceneSpec& scene, const AspectOptions& aspects, int poses);
 
 // Told, from the render threads, the share (0..1) of the final picture's pixels rendered so far.
 using JobProgress = std::function<void(double)>;

@@ -42,18 +42,13 @@ void to_file_frames(int first, double frame_time, PanelResult* panel, Frame* fra
 
 }  // namespace
 
-void render_segments(const StyleInputs& in, RenderJobResult* r) {
-  SceneSpec& spec = r->scene;
+void render_segments(const StyleInputs& in, const StylePlan& plan, RenderJobResult* r) {
+  const SceneSpec& spec = r->scene;
   SegmentationOptions options;
-  options.max_segments = spec.max_segments;
+  options.max_segments = plan.max_segments;
   r->segments = segment_clip(r->clip, options);
   const int count = static_cast<int>(r->segments.size());
-  SceneSpec unsized = spec;
-  unsized.image.width = unsized.image.height = 0;
-  const auto [width, height] = style_size(unsized, spec.segment_poses);
-  std::tie(spec.image.width, spec.image.height) = style_size(spec, spec.segment_poses);
-  const double factor = std::min(static_cast<double>(spec.image.width) / width, static_cast<double>(spec.image.height) / height);
-  PageTemplate layout = scaled_template(segments_layout(count), std::clamp(factor, 0.3, 4.0));
+  PageTemplate layout = scaled_template(segments_layout(count), plan.page_scale);
   const double dt = r->clip.motion.frame_time;
   for (int s = 0; s < count; ++s) {
     const ClipSegment& seg = r->segments[static_cast<size_t>(s)];
@@ -61,10 +56,10 @@ void render_segments(const StyleInputs& in, RenderJobResult* r) {
         std::to_string(s + 1) + ": " + seconds(seg.first * dt) + "\u2013" + seconds((seg.last + 1) * dt) + " s";
   }
   layout.panels.back().caption = "the path from above";
-  const PagePlacement placement = place_page(layout, spec.image.width, spec.image.height);
-  r->page.width = spec.image.width;
-  r->page.height = spec.image.height;
-  r->page.background = spec.background;
+  const PagePlacement placement = place_page(layout, plan.width, plan.height);
+  r->page.width = plan.width;
+  r->page.height = plan.height;
+  r->page.background = plan.background;
   r->page.alpha = spec.image.alpha;
 
   std::int64_t pixels = 0;
@@ -79,15 +74,16 @@ void render_segments(const StyleInputs& in, RenderJobResult* r) {
     const PageRect rect{place.image.x, place.image.y, place.image.width, place.image.height};
     const Clip part = sub_clip(r->clip, seg.first, seg.last);
     SceneSpec view = spec;
-    view.style = "strobe";
     view.trajectory = true;  // frames the path drawn below
-    view.selection.poses = std::min(spec.segment_poses, part.motion.frame_count);
     view.selection.priors.clear();
     for (int f : spec.selection.priors)
       if (f >= seg.first && f <= seg.last) view.selection.priors.push_back(f - seg.first);
-    view.image.width = rect.width;
-    view.image.height = rect.height;
-    OnePicture one = render_one_picture(in, part, view);
+    StylePlan strobe = plan;
+    strobe.style = Style::kStrobe;
+    strobe.poses = std::min(plan.poses, part.motion.frame_count);
+    strobe.width = rect.width;
+    strobe.height = rect.height;
+    OnePicture one = render_one_picture(in, part, view, strobe);
     r->stats += one.stats;
     one.panel.rect = rect;
 

@@ -59,7 +59,7 @@ Eigen::Vector3f linear(const Eigen::Vector3f& srgb) {
 }  // namespace
 
 FramingRequest strobe_framing(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes,
-                              const SceneSpec& scene) {
+                              const SceneSpec& scene, float aspect) {
   const CameraSpec& c = scene.camera;
   FramingRequest request;
   for (const TriangleMesh& m : meshes) request.points.insert(request.points.end(), m.positions.begin(), m.positions.end());
@@ -75,7 +75,7 @@ FramingRequest strobe_framing(const Clip& clip, const std::vector<KeyPose>& pose
   request.up = c.up.cast<float>();
   request.elevation = static_cast<float>(c.elevation);
   request.margin = static_cast<float>(c.margin);
-  request.aspect = static_cast<float>(scene.image.width) / static_cast<float>(scene.image.height);
+  request.aspect = aspect;
   request.projection = c.orthographic ? Camera::Projection::kOrthographic : Camera::Projection::kPerspective;
   request.vertical_fov = static_cast<float>(c.fov);
   return request;
@@ -110,12 +110,12 @@ std::optional<Camera> fixed_camera(const CameraSpec& c) {
 }
 
 StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
-                         const MaterialLibrary& materials, StrobeSetup setup) {
+                         const PictureSettings& picture, const MaterialLibrary& materials, StrobeSetup setup) {
   std::vector<TriangleMesh>& props = setup.props;
   const std::vector<Eigen::Vector3f>& shifts = setup.shifts;
   SYNOPSIS_CHECK(shifts.empty() || shifts.size() == poses.size());
   SYNOPSIS_CHECK(setup.opaque.empty() || setup.opaque.size() == poses.size());
-  SYNOPSIS_CHECK(scene.image.width > 0 && scene.image.height > 0);  // sized by style_size (render_job.h)
+  SYNOPSIS_CHECK(picture.width > 0 && picture.height > 0);
   if (poses.empty()) throw InputError("strobe: no key poses to draw");
   if (poses.size() + props.size() > static_cast<size_t>(kMaxInstances))
     throw InputError("strobe: " + std::to_string(poses.size()) + " poses and " + std::to_string(props.size()) +
@@ -137,7 +137,8 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
   for (TriangleMesh& prop : props) s.meshes.push_back(std::move(prop));
   if (setup.camera) s.camera = *setup.camera;
   else if (const std::optional<Camera> fixed = fixed_camera(scene.camera)) s.camera = *fixed;
-  else s.camera = frame_track(strobe_framing(clip, poses, s.meshes, scene), setup.track, floor_y,
+  else s.camera = frame_track(strobe_framing(clip, poses, s.meshes, scene, static_cast<float>(picture.width) / static_cast<float>(picture.height)),
+                               setup.track, floor_y,
                                std::span<const TriangleMesh>(s.meshes.data(), poses.size()));
 
   World& w = s.world;
@@ -153,7 +154,7 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
       instance.rank = poses[i].rank;
     } else {
       const PropSpec& p = scene.props[i - poses.size()];
-      instance.material = {"prop", linear(p.colour), 0.7f, 0.0f, scene.outline ? 1.0f : 0.0f};
+      instance.material = {"prop", linear(p.colour), 0.7f, 0.0f, picture.outline ? 1.0f : 0.0f};
       instance.id = -1;
       instance.rank = 0;
     }
@@ -162,8 +163,8 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
   w.floor.enabled = scene.floor.enabled;
   w.floor.shadow_catcher = scene.image.alpha;  // on a transparent background only the shadows show
   w.floor.height = floor_y;
-  w.floor.colour = linear(scene.floor.colour);
-  w.background = linear(scene.background);
+  w.floor.colour = linear(scene.floor.colour.value_or(kFloorColour));
+  w.background = linear(scene.background.value_or(Eigen::Vector3f::Ones()));
   w.key.direction = light_direction(s.camera, scene.lights.key);
   w.key.colour = Eigen::Vector3f::Constant(static_cast<float>(scene.lights.key.intensity));
   w.key.angular_radius = static_cast<float>(scene.lights.key.size / 2.0);
@@ -175,18 +176,19 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
   w.ambient.sky *= static_cast<float>(scene.lights.sky);
   w.ambient.ground *= static_cast<float>(scene.lights.sky);
 
-  s.options.width = scene.image.width;
-  s.options.height = scene.image.height;
-  s.options.spp = scene.image.spp;
+  s.options.width = picture.width;
+  s.options.height = picture.height;
+  s.options.spp = picture.spp;
   s.options.seed = static_cast<std::uint64_t>(scene.image.seed);
-  s.options.outline = scene.outline;
+  s.options.outline = picture.outline;
   return s;
 }
 
 RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
-                             const MaterialLibrary& materials, StrobeSetup setup, const std::function<void(int)>& on_tile) {
+                             const PictureSettings& picture, const MaterialLibrary& materials, StrobeSetup setup,
+                             const std::function<void(int)>& on_tile) {
   RenderedStrobe r;
-  r.scene = build_strobe(clip, poses, rig, scene, materials, std::move(setup));
+  r.scene = build_strobe(clip, poses, rig, scene, picture, materials, std::move(setup));
   r.scene.options.on_tile = on_tile;
   r.frame = render(r.scene.world, r.scene.camera, r.scene.options);
   r.report = measure_strobe(r.scene, r.frame);

@@ -53,6 +53,13 @@ struct StrobeScene {
   RenderOptions options;
 };
 
+// One rendered picture's size and sampling: a whole picture, a panel of a page, or a probe.
+struct PictureSettings {
+  int width = 0, height = 0;  // pixels
+  int spp = 16;
+  bool outline = true;        // the ink pass
+};
+
 // What a picture adds to the scene's rules. The multi-panel styles give every panel the same
 // floor and cameras that share one view (panel_camera.h); the expanded layout shifts the poses.
 struct StrobeSetup {
@@ -67,18 +74,17 @@ struct StrobeSetup {
                                         // automatic camera frames it too, on the floor in front
 };
 
-// `scene` must have its picture size (render_job.h style_size fills in a style's own).
 StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
-                         const MaterialLibrary& materials, StrobeSetup setup = {});
+                         const PictureSettings& picture, const MaterialLibrary& materials, StrobeSetup setup = {});
 
 // The pieces of the rules above, for pictures made of several panels.
 float strobe_floor_height(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes);
 // The scene's fixed camera, if it gives eye and target.
 std::optional<Camera> fixed_camera(const CameraSpec& camera);
 // The automatic camera's request for `poses` posed as `meshes` (every vertex framed; the root's
-// path over the shown span; the scene's camera settings and image aspect).
+// path over the shown span; the scene's camera settings and the image's aspect, width / height).
 FramingRequest strobe_framing(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes,
-                              const SceneSpec& scene);
+                              const SceneSpec& scene, float aspect);
 
 struct PoseReport {
   int panel = 0;  // which panel of the page it is in (0 for one-picture styles)
@@ -112,7 +118,7 @@ struct RenderedStrobe {
   StrobeReport report;
 };
 RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
-                             const MaterialLibrary& materials, StrobeSetup setup = {},
+                             const PictureSettings& picture, const MaterialLibrary& materials, StrobeSetup setup = {},
                              const std::function<void(int)>& on_tile = {});
 
 // The frame's instance mask with only the poses' bits (instances 0..poses-1; props dropped).

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "illustrate/render_job.h"
+#include "illustrate/style_plan.h"
 #include "scene/material_file.h"
 
 namespace synopsis {
@@ -46,9 +47,6 @@ struct StyleInputs {
   PixelTally& tally;
 };
 
-// Pages of panels keep this free border around everything, pixels.
-inline constexpr int kPageMargin = 16;
-
 struct OnePicture {
   KeyPoseResult key_poses;
   std::vector<PoseDecision> decisions;
@@ -58,14 +56,14 @@ struct OnePicture {
   RenderStats stats;  // the picture's and its probe's
 };
 
-// `scene` sized as the picture is to be; its style one of plain, strobe, expanded, thumbnail.
-OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const SceneSpec& scene);
+// One picture of `plan`'s size; its style one of plain, strobe, expanded, thumbnail.
+OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const SceneSpec& scene, const StylePlan& plan);
 
 // The direction cues the scene asks for (trajectory, arrow), over one picture's poses.
 std::vector<PageMark> pose_cues(const Clip& clip, const PanelResult& panel, const SceneSpec& scene);
 
 // Fill r->page, r->panels, r->stats (and r->key_poses / r->segments); r->clip and r->scene are set.
-void render_pose_panels(const StyleInputs& in, RenderJobResult* r);
-void render_segments(const StyleInputs& in, RenderJobResult* r);
+void render_pose_panels(const StyleInputs& in, const StylePlan& plan, RenderJobResult* r);
+void render_segments(const StyleInputs& in, const StylePlan& plan, RenderJobResult* r);
 
 }  // namespace synopsis

@@ -38,6 +38,32 @@ bool paper_selection(KeyPoseMethod m) {
   return m != KeyPoseMethod::kUniform && m != KeyPoseMethod::kSimplify && m != KeyPoseMethod::kKmedoids;
 }
 
+// The methods that use a setting, for a message.
+std::string methods_using(MethodSetting setting) {
+  std::vector<const char*> names;
+  for (const MethodName& m : kMethods)
+    if (method_uses(m.method, setting)) names.push_back(m.name);
+  std::string out;
+  for (size_t i = 0; i < names.size(); ++i) out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + std::string(names[i]);
+  return out;
+}
+
+// What a method would not use is refused, not dropped: `select --method uniform --dims 6`.
+void refuse_unused(const KeyPoseOptions& o) {
+  const std::string method = std::string("method '") + key_pose_method_name(o.method) + "'";
+  const auto refuse = [&](bool given, MethodSetting setting, const std::string& what, const std::string& why) {
+    if (given && !method_uses(o.method, setting))
+      throw InputError(method + " " + why + ", so " + what + " does not apply; it is for " + methods_using(setting));
+  };
+  refuse(o.embedding.dims != 0, MethodSetting::kDims, "dims", "reduces no dimensions");
+  refuse(o.embedding.affinity.time_window, MethodSetting::kTimeWindow, "the time window (Eq. 2)", "uses no pair distances");
+  const std::string selection = "is a baseline without the paper's selection (Eq. 6-8)";
+  refuse(!o.prior_frames.empty(), MethodSetting::kSelection, "priors", selection);
+  refuse(o.delta_seconds > 0, MethodSetting::kSelection, "delta", selection);
+  refuse(o.gamma_seconds > 0, MethodSetting::kSelection, "gamma", selection);
+  refuse(o.selection.threshold > 0, MethodSetting::kSelection, "a threshold", selection);
+}
+
 // The analysis frame nearest to a file frame (frames are sorted).
 int nearest_index(const std::vector<int>& frames, int frame) {
   const auto it = std::lower_bound(frames.begin(), frames.end(), frame);
@@ -53,6 +79,16 @@ const char* key_pose_method_name(KeyPoseMethod method) {
   for (const MethodName& m : kMethods)
     if (m.method == method) return m.name;
   return "?";
+}
+
+bool method_uses(KeyPoseMethod m, MethodSetting setting) {
+  const bool matrices = m == KeyPoseMethod::kRmds || m == KeyPoseMethod::kMds || m == KeyPoseMethod::kClassical;
+  switch (setting) {
+    case MethodSetting::kDims: return matrices || m == KeyPoseMethod::kPca;
+    case MethodSetting::kTimeWindow: return matrices;
+    case MethodSetting::kSelection: return paper_selection(m);
+  }
+  return false;
 }
 
 KeyPoseMethod parse_key_pose_method(const std::string& name) {
@@ -71,6 +107,7 @@ std::vector<KeyPoseMethod> all_key_pose_methods() {
 }
 
 KeyPoseResult find_key_poses(const Clip& clip, const KeyPoseOptions& options) {
+  refuse_unused(options);
   const int file_frames = clip.motion.frame_count;
   for (int f : options.prior_frames)
     if (f < 0 || f >= file_frames)

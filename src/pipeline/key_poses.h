@@ -30,6 +30,14 @@ const char* key_pose_method_name(KeyPoseMethod method);
 KeyPoseMethod parse_key_pose_method(const std::string& name);
 std::vector<KeyPoseMethod> all_key_pose_methods();
 
+// The settings only some methods use; method_uses() is the one table of which.
+enum class MethodSetting {
+  kDims,        // rmds, mds, classical, pca: the dimensions they reduce to
+  kTimeWindow,  // rmds, mds, classical: Eq. 2 on the pair distances
+  kSelection,   // the paper's selection (rmds, mds, classical, pca, raw): priors, delta, gamma, threshold
+};
+bool method_uses(KeyPoseMethod method, MethodSetting setting);
+
 struct KeyPoseOptions {
   KeyPoseMethod method = KeyPoseMethod::kRmds;
   AspectOptions aspects;
@@ -55,7 +63,9 @@ struct KeyPoseResult {
   Ranking ranking;             // the selection's own output (windows, r, C-bar)
 };
 
-// Throws InputError for requests that cannot be met.
+// Throws InputError for requests that cannot be met, and for settings the method would not use:
+// dims for raw and the baselines, the time window for the methods without pair distances (pca,
+// raw, baselines), priors, delta, gamma and a threshold for the baselines.
 KeyPoseResult find_key_poses(const Clip& clip, const KeyPoseOptions& options);
 
 }  // namespace synopsis

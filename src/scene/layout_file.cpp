@@ -248,11 +248,11 @@ std::string find_layout(const std::string& name_or_path, const std::string& layo
 
 PagePlacement place_page(const PageTemplate& layout, int width, int height) {
   SYNOPSIS_CHECK(!layout.panels.empty());
-  const int side = int_limit(Limit::kImageSide);
-  if (width < kMinPageSide || height < kMinPageSide || width > side || height > side)
+  const int largest = int_limit(Limit::kImageSide);
+  if (width < kMinPageSide || height < kMinPageSide || width > largest || height > largest)
     throw InputError(page_prefix(layout) + "a page of " + size_text(width, height) + " px: expected sides in [" +
-                     std::to_string(kMinPageSide) + ", " + std::to_string(side) + "]" +
-                     (width > side || height > side ? std::string(" (") + limit_variable(Limit::kImageSide) + " raises the largest)" : ""));
+                     std::to_string(kMinPageSide) + ", " + std::to_string(largest) + "]" +
+                     (width > largest || height > largest ? std::string(" (") + limit_variable(Limit::kImageSide) + " raises the largest)" : ""));
   if (static_cast<std::int64_t>(width) * height > limit(Limit::kImagePixels))
     throw InputError(page_prefix(layout) + "a page of " + size_text(width, height) + " px has too many pixels: " +
                      over_limit(Limit::kImagePixels));

@@ -42,7 +42,7 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   s.scale = root.number("scale", 1.0, 1e-6, 1e6);
 
   const JsonObject sel = root.object("selection");
-  s.selection.poses = sel.integer("poses", s.selection.poses, 1, 64);
+  if (sel.has("poses")) s.selection.poses = sel.integer("poses", 0, 1, 64);
   s.selection.method = sel.choice("method", s.selection.method, {"rmds", "mds", "classical", "pca", "raw", "uniform", "simplify", "kmedoids"});
   s.selection.dims = sel.integer("dims", 0, 0, 50);
   s.selection.priors = sel.integers("priors", 0, 1 << 30);
@@ -53,6 +53,9 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   const JsonObject rig = root.object("rig");
   const std::string kind = rig.choice("kind", "mannequin", {"mannequin", "obj"});
   s.rig.kind = kind == "obj" ? RigSpec::Kind::kObj : RigSpec::Kind::kMannequin;
+  for (const char* key : {"mesh", "map"})
+    if (s.rig.kind == RigSpec::Kind::kMannequin && rig.has(key))
+      rig.fail(key, "no \"" + std::string(key) + "\" for the mannequin; it is for \"kind\": \"obj\"");
   if (s.rig.kind == RigSpec::Kind::kObj) {
     if (!rig.has("mesh")) rig.fail("mesh", "the character's OBJ file (a path) for \"kind\": \"obj\"");
     if (!rig.has("map")) rig.fail("map", "the joint map file (a path) for \"kind\": \"obj\"");
@@ -78,6 +81,13 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   if (cam.has("view_height")) s.camera.view_height = cam.number("view_height", 1.0, 1e-6, kHuge);
   if (s.camera.orthographic && s.camera.eye && !s.camera.view_height)
     cam.fail("view_height", "the height (world units) the image spans, for a fixed orthographic camera");
+  // Settings the camera the scene asks for would not use.
+  if (s.camera.orthographic && cam.has("fov")) cam.fail("fov", "no field of view for an orthographic camera");
+  for (const char* key : {"elevation", "margin"})
+    if (s.camera.eye && cam.has(key))
+      cam.fail(key, "no \"" + std::string(key) + "\" with a fixed camera (\"eye\" and \"target\"); it is for the automatic one");
+  if (s.camera.view_height && !(s.camera.orthographic && s.camera.eye))
+    cam.fail("view_height", "no \"view_height\" here: only a fixed orthographic camera uses it (the automatic camera frames the poses)");
   cam.reject_unknown_keys();
 
   const JsonObject lights = root.object("lights");
@@ -88,9 +98,10 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
 
   const JsonObject floor = root.object("floor");
   s.floor.enabled = floor.boolean("enabled", true);
-  if (auto c = floor.colour("colour")) s.floor.colour = *c;
+  s.floor.colour = floor.colour("colour");
+  if (s.floor.colour && !s.floor.enabled) floor.fail("colour", "no colour for a floor that is not drawn (\"enabled\": false)");
   floor.reject_unknown_keys();
-  if (auto c = root.colour("background")) s.background = *c;
+  s.background = root.colour("background");
 
   for (const JsonObject& p : root.objects("props")) {
     PropSpec prop;
@@ -105,31 +116,39 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   }
 
   const JsonObject style = root.object("style");
-  s.style = style.choice("name", s.style, {"strobe", "plain", "expanded", "strip", "rows", "panels", "thumbnail", "segments"});
-  s.opaque_overlap = style.number("opaque_overlap", s.opaque_overlap, 0.0, 1.0);
-  s.hide_limit = style.number("hide_limit", s.hide_limit, 0.0, 1.0);
-  s.extra_poses = style.integer("extra_poses", s.extra_poses, 0, 32);
+  const std::string name = style.choice("name", style_name(s.style), style_names());
+  s.style = *find_style(name);
+  for (const char* old : {"thumbnail_poses", "segment_poses"})
+    if (style.has(old)) style.fail(old, "nothing here: the number of poses is /selection/poses for every style now");
+  const auto setting = [&](const char* key, StyleSetting which) {
+    if (style.has(key) && !style_uses(s.style, which))
+      style.fail(key, "no \"" + std::string(key) + "\" for the " + name + " style; it is for " + styles_using(which));
+    return style.has(key);
+  };
+  if (setting("opaque_overlap", StyleSetting::kOpaqueOverlap)) s.opaque_overlap = style.number("opaque_overlap", 0, 0.0, 1.0);
+  if (setting("hide_limit", StyleSetting::kHideLimit)) s.hide_limit = style.number("hide_limit", 0, 0.0, 1.0);
+  if (setting("extra_poses", StyleSetting::kExtraPoses)) s.extra_poses = style.integer("extra_poses", 0, 0, 32);
   s.materials = relative_to(file, style.string("materials", ""));
   s.outline = style.boolean("outline", true);
   s.trajectory = style.boolean("trajectory", false);
   s.arrow = style.boolean("arrow", false);
-  if (style.has("rows")) {
+  if (setting("rows", StyleSetting::kRows)) {
     s.rows = style.integers("rows", 1, 64);
-    if (s.rows.empty() || !std::is_sorted(s.rows.begin(), s.rows.end()) ||
-        std::adjacent_find(s.rows.begin(), s.rows.end()) != s.rows.end())
+    if (s.rows->empty() || !std::is_sorted(s.rows->begin(), s.rows->end()) ||
+        std::adjacent_find(s.rows->begin(), s.rows->end()) != s.rows->end())
       style.fail("rows", "poses per row, growing from row to row (e.g. [3, 5, 7])");
   }
-  s.thumbnail_poses = style.integer("thumbnail_poses", s.thumbnail_poses, 1, 16);
-  const std::string layout = style.string("layout", s.layout);
-  s.layout = layout.find('/') == std::string::npos && !layout.ends_with(".json") ? layout : relative_to(file, layout);
-  s.max_segments = style.integer("max_segments", s.max_segments, 1, 16);
-  s.segment_poses = style.integer("segment_poses", s.segment_poses, 1, 16);
+  if (setting("layout", StyleSetting::kLayout)) {
+    const std::string layout = style.string("layout", "");
+    s.layout = layout.find('/') == std::string::npos && !layout.ends_with(".json") ? layout : relative_to(file, layout);
+  }
+  if (setting("max_segments", StyleSetting::kMaxSegments)) s.max_segments = style.integer("max_segments", 0, 1, 16);
   style.reject_unknown_keys();
 
   const JsonObject image = root.object("image");
   if (image.has("width")) s.image.width = image.integer("width", 0, 8, int_limit(Limit::kImageSide));
   if (image.has("height")) s.image.height = image.integer("height", 0, 8, int_limit(Limit::kImageSide));
-  s.image.spp = image.integer("spp", s.image.spp, 1, int_limit(Limit::kSpp));
+  if (image.has("spp")) s.image.spp = image.integer("spp", 0, 1, int_limit(Limit::kSpp));
   s.image.seed = image.integer("seed", s.image.seed, 0, 1 << 30);
   s.image.alpha = image.boolean("alpha", false);
   image.reject_unknown_keys();
@@ -137,6 +156,21 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   s.output = relative_to(file, root.string("output", ""));
   s.report = relative_to(file, root.string("report", ""));
   root.reject_unknown_keys();
+  return s;
+}
+
+SceneSpec with_style(SceneSpec s, Style style) {
+  if (style == s.style) return s;
+  s.style = style;
+  s.image.width = s.image.height = 0;
+  s.image.spp.reset();
+  s.selection.poses.reset();
+  s.opaque_overlap.reset();
+  s.hide_limit.reset();
+  s.extra_poses.reset();
+  s.rows.reset();
+  s.layout.reset();
+  s.max_segments.reset();
   return s;
 }
 

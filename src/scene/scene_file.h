@@ -7,45 +7,55 @@
 //   {
 //     "clip": "clips/walk.bvh",              BVH, or AMC with its ASF beside it or given as "asf"
 //     "asf": null, "scale": 1,
-//     "selection": {"poses": 7, "method": "rmds", "dims": 0, "priors": [],   file frames
+//     "selection": {"poses": null,           the style's own: 7, thumbnail 3, segments 4 a view,
+//                                            rows the largest row, panels the layout's panels
+//                   "method": "rmds", "dims": 0, "priors": [],               file frames
 //                   "delta": 0, "gamma": 0},                                 seconds, 0 = automatic
 //     "rig": {"kind": "mannequin"}           or {"kind": "obj", "mesh": "meshes/body.obj",
 //                                                "map": "rigs/makehuman_cmu.json"}  (rig/obj_rig.h)
-//     "camera": {"projection": "perspective", "fov": 28,    degrees (perspective)
-//                "elevation": 12,                          degrees above the horizon (automatic)
-//                "margin": 0.06,                           fraction of the image on every side
+//     "camera": {"projection": "perspective", "fov": 28,    degrees (perspective only)
+//                "elevation": 12,                          degrees above the horizon (automatic
+//                "margin": 0.06,                           camera only); fraction of the image
+//                                                          on every side (automatic camera only)
 //                "eye": null, "target": null, "up": [0, 1, 0],   eye and target: a fixed camera
-//                "view_height": null},                     world units the image spans (needed by
-//                                                          a fixed orthographic camera)
+//                "view_height": null},                     world units the image spans (a fixed
+//                                                          orthographic camera needs it; nothing
+//                                                          else uses it)
 //     "lights": {"key": {"azimuth": -37, "elevation": 52, "intensity": 1, "size": 8},
 //                "fill": {"azimuth": 42, "elevation": 15, "intensity": 0.25, "size": 20},
 //                "sky": 1},               azimuth/elevation in degrees from the camera's view:
 //                                         azimuth 0 = light from behind the camera, < 0 from its
 //                                         left; size = the light's angular diameter (soft
-//                                         shadows); the key casts shadows, the fill does not;
-//                                         sky scales the sky and ground ambient light
-//     "floor": {"enabled": true, "colour": "#eeeae4"},
-//     "background": "#ffffff",
+//                                         shadows, highlight size); the key casts shadows, the
+//                                         fill does not; sky scales the sky and ground ambient
+//     "floor": {"enabled": true, "colour": "#eeeae4"},   no colour without a floor, nor on a
+//                                                        transparent picture (shadows only)
+//     "background": null,                 "#ffffff"; panels: the layout's page colour; not with
+//                                         a transparent picture
 //     "props": [{"obj": "props/box.obj", "translate": [0, 0, 0], "scale": 1, "rotate": 0,
 //                "colour": "#b0aaa0"}],   extra OBJ meshes in clip units; rotate: degrees about up
-//     "style": {"name": "strobe",          strobe: poses placed by their silhouettes
-//                                          (illustrate/composition.h); plain: all K as they come;
-//                                          expanded: moved apart (illustrate/expanded_layout.h)
-//               "opaque_overlap": 0.1, "hide_limit": 0.5, "extra_poses": 4,   strobe's rules
+//     "style": {"name": "strobe",          one of scene/style.h: strobe, plain, expanded,
+//                                          thumbnail, strip, rows, panels, segments
 //               "materials": null, "outline": true,    materials: a materials file (default built in)
 //               "trajectory": false, "arrow": false,   direction cues (illustrate/cues.h)
-//               "thumbnail_poses": 3,                  thumbnail: rank 1 and this many - 1 ghosts
+//               "opaque_overlap": 0.1, "hide_limit": 0.5,   strobe, thumbnail, segments: the
+//                                                           silhouette rules (composition.h)
+//               "extra_poses": 4,                      strobe, segments: candidates past K
 //               "rows": [3, 5, 7],                     rows: the hierarchy, poses per row
 //               "layout": "grid-2x2",                  panels: a layout/ name or a layout file
-//               "max_segments": 4, "segment_poses": 4},   segments: views and poses per view
-//     "image": {"width": null, "height": null, "spp": 16, "seed": 1, "alpha": false},
-//                                         width x height is the whole picture; left out, each
-//                                         style picks its own (render_job.h style_size)
+//               "max_segments": 4},                    segments: at most this many views
+//     "image": {"width": null, "height": null,   the whole picture; left out, the style's own
+//               "spp": null, "seed": 1,          (illustrate/style_plan.h); spp: 16, thumbnail 8
+//               "alpha": false},
 //     "output": null, "report": null      where `synopsis render SCENE` writes without -o/--report
 //   }
 // Colours are sRGB, "#RRGGBB" or [r, g, b] in [0, 1].
 //
-// Errors: InputError naming the file and the JSON Pointer of the field (json_reader.h).
+// No setting is dropped quietly: a key for a setting the scene's style does not use
+// (scene/style.h style_uses) is an error, and so are the combinations above marked "only" or
+// "not". The keys "thumbnail_poses" and "segment_poses" of earlier versions are "poses" now.
+//
+// Errors: InputError naming the file and the JSON Pointer of the field (util/json_reader.h).
 #pragma once
 
 #include <Eigen/Core>
@@ -53,10 +63,13 @@
 #include <string>
 #include <vector>
 
+#include "scene/style.h"
+
 namespace synopsis {
 
+// Fields left unset (std::nullopt) take the style's own value (illustrate/style_plan.h).
 struct SelectionSpec {
-  int poses = 7;
+  std::optional<int> poses;
   std::string method = "rmds";
   int dims = 0;
   std::vector<int> priors;  // file frames
@@ -93,9 +106,11 @@ struct LightsSpec {
   double sky = 1.0;
 };
 
+inline const Eigen::Vector3f kFloorColour{0xee / 255.0f, 0xea / 255.0f, 0xe4 / 255.0f};  // sRGB
+
 struct FloorSpec {
   bool enabled = true;
-  Eigen::Vector3f colour{0xee / 255.0f, 0xea / 255.0f, 0xe4 / 255.0f};  // sRGB
+  std::optional<Eigen::Vector3f> colour;  // sRGB; unset: kFloorColour
 };
 
 struct PropSpec {
@@ -107,8 +122,8 @@ struct PropSpec {
 };
 
 struct ImageSpecification {
-  int width = 0, height = 0;  // pixels; 0 = the style's own (render_job.h style_size)
-  int spp = 16;
+  int width = 0, height = 0;  // pixels; 0 = the style's own
+  std::optional<int> spp;
   int seed = 1;
   bool alpha = false;
 };
@@ -122,24 +137,28 @@ struct SceneSpec {
   CameraSpec camera;
   LightsSpec lights;
   FloorSpec floor;
-  Eigen::Vector3f background = Eigen::Vector3f::Ones();  // sRGB
+  std::optional<Eigen::Vector3f> background;  // sRGB
   std::vector<PropSpec> props;
-  std::string style = "strobe";  // strobe | plain | expanded | strip | rows | panels | thumbnail | segments
-  double opaque_overlap = 0.1;    // strobe: composition.h
-  double hide_limit = 0.5;
-  int extra_poses = 4;
+  Style style = Style::kStrobe;
   std::string materials;  // empty = built in
   bool outline = true;
   bool trajectory = false, arrow = false;
-  int thumbnail_poses = 3;
-  std::vector<int> rows{3, 5, 7};
-  std::string layout = "grid-2x2";  // a name in layout/, or a path
-  int max_segments = 4, segment_poses = 4;
+  // Settings of some styles only (scene/style.h StyleSetting).
+  std::optional<double> opaque_overlap, hide_limit;
+  std::optional<int> extra_poses;
+  std::optional<std::vector<int>> rows;
+  std::optional<std::string> layout;  // a name in layout/, or a path
+  std::optional<int> max_segments;
   ImageSpecification image;
   std::string output, report;
 };
 
 SceneSpec read_scene_file(const std::string& path);
+
+// The scene drawn in another style: its style settings (size, samples, pose count and the keys
+// of scene/style.h) were chosen for its own style, so they are left out and the new style takes
+// its own (what `--style` does). The same style changes nothing.
+SceneSpec with_style(SceneSpec scene, Style style);
 SceneSpec parse_scene(const std::string& file, const std::string& text);  // paths relative to file's folder
 
 }  // namespace synopsis

@@ -15,8 +15,7 @@ namespace synopsis {
 namespace {
 
 SceneSpec small(const std::string& scene_file, const std::string& style, int width, int height, int spp) {
-  SceneSpec scene = read_scene_file(testing::source_path("scenes/" + scene_file));
-  scene.style = style;
+  SceneSpec scene = with_style(read_scene_file(testing::source_path("scenes/" + scene_file)), *find_style(style));
   scene.image.width = width;
   scene.image.height = height;
   scene.image.spp = spp;

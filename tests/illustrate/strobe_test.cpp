@@ -29,6 +29,8 @@ std::vector<KeyPose> some_poses() {
           {3, 869, 869 * hop().motion.frame_time, 0.2, 0}, {4, 325, 325 * hop().motion.frame_time, 0.1, 0}};
 }
 
+const PictureSettings kSmall{200, 80, 4, true};
+
 SceneSpec small_scene() {
   SceneSpec s;
   s.clip = testing::source_path("scenes/clips/cmu_131_04_start_hop_stop.bvh");
@@ -40,7 +42,7 @@ SceneSpec small_scene() {
 
 TEST(Strobe, InstancesFollowTheRankingAndFade) {
   const Rig rig = make_mannequin(hop().skeleton);
-  const StrobeScene s = build_strobe(hop(), some_poses(), rig, small_scene(), default_materials());
+  const StrobeScene s = build_strobe(hop(), some_poses(), rig, small_scene(), kSmall, default_materials());
   ASSERT_EQ(s.world.instances.size(), 4u);
   float previous = 2.0f;
   for (size_t i = 0; i < 4; ++i) {
@@ -57,7 +59,7 @@ TEST(Strobe, InstancesFollowTheRankingAndFade) {
 
 TEST(Strobe, TheFloorIsUnderEveryPoseAndTouchesTheLowest) {
   const Rig rig = make_mannequin(hop().skeleton);
-  const StrobeScene s = build_strobe(hop(), some_poses(), rig, small_scene(), default_materials());
+  const StrobeScene s = build_strobe(hop(), some_poses(), rig, small_scene(), kSmall, default_materials());
   float lowest = std::numeric_limits<float>::infinity();
   for (const TriangleMesh& m : s.meshes)
     for (const Eigen::Vector3f& p : m.positions) lowest = std::min(lowest, p.y());
@@ -68,7 +70,7 @@ TEST(Strobe, TheFloorIsUnderEveryPoseAndTouchesTheLowest) {
 TEST(Strobe, TheAutomaticCameraSeesEveryVertex) {
   const Rig rig = make_mannequin(hop().skeleton);
   const SceneSpec scene = small_scene();
-  const StrobeScene s = build_strobe(hop(), some_poses(), rig, scene, default_materials());
+  const StrobeScene s = build_strobe(hop(), some_poses(), rig, scene, kSmall, default_materials());
   for (const TriangleMesh& m : s.meshes)
     for (const Eigen::Vector3f& p : m.positions) {
       const ImagePoint q = project(s.camera, p, scene.image.width, scene.image.height);
@@ -86,28 +88,28 @@ TEST(Strobe, ASceneCameraOverridesThePlacement) {
   scene.camera.eye = Eigen::Vector3d(10, 20, 300);
   scene.camera.target = Eigen::Vector3d(10, 15, 0);
   scene.camera.fov = 35;
-  const StrobeScene s = build_strobe(hop(), some_poses(), rig, scene, default_materials());
+  const StrobeScene s = build_strobe(hop(), some_poses(), rig, scene, kSmall, default_materials());
   EXPECT_TRUE(s.camera.eye.isApprox(Eigen::Vector3f(10, 20, 300)));
   EXPECT_TRUE(s.camera.forward.isApprox(Eigen::Vector3f(0, -5, -300).normalized(), 1e-5f));
   EXPECT_EQ(s.camera.vertical_fov, 35.0f);
   scene.camera.orthographic = true;
   scene.camera.view_height = 40.0;
-  const StrobeScene o = build_strobe(hop(), some_poses(), rig, scene, default_materials());
+  const StrobeScene o = build_strobe(hop(), some_poses(), rig, scene, kSmall, default_materials());
   EXPECT_EQ(o.camera.projection, Camera::Projection::kOrthographic);
   EXPECT_EQ(o.camera.view_height, 40.0f);
 }
 
 TEST(Strobe, BadRequestsAreInputErrors) {
   const Rig rig = make_mannequin(hop().skeleton);
-  EXPECT_THROW(build_strobe(hop(), {}, rig, small_scene(), default_materials()), InputError);
+  EXPECT_THROW(build_strobe(hop(), {}, rig, small_scene(), kSmall, default_materials()), InputError);
   std::vector<KeyPose> outside = some_poses();
   outside[1].frame = hop().motion.frame_count;
-  EXPECT_THROW(build_strobe(hop(), outside, rig, small_scene(), default_materials()), InputError);
+  EXPECT_THROW(build_strobe(hop(), outside, rig, small_scene(), kSmall, default_materials()), InputError);
 }
 
 TEST(Strobe, TheReportMeasuresWhatWasRendered) {
   SceneSpec scene = small_scene();
-  scene.style = "plain";
+  scene.style = Style::kPlain;
   const RenderJobResult r = run_render_job(scene, {});
   EXPECT_TRUE(r.decisions.empty());
   const StrobeReport& rep = r.report;
@@ -126,7 +128,7 @@ TEST(Strobe, TheReportMeasuresWhatWasRendered) {
 
 TEST(Strobe, CompositionLowersTheOverlapAndExplainsEveryCandidate) {
   SceneSpec plain = small_scene(), strobe = small_scene();
-  plain.style = "plain";
+  plain.style = Style::kPlain;
   const RenderJobResult p = run_render_job(plain, {}), s = run_render_job(strobe, {});
   ASSERT_EQ(s.decisions.size(), 7u + 4u);  // K + extra_poses candidates
   for (size_t i = 0; i < 7; ++i) EXPECT_EQ(s.key_poses.poses[i].frame, p.key_poses.poses[i].frame) << "rankings nest";
@@ -146,7 +148,7 @@ TEST(Strobe, TheExpandedLayoutSeparatesJumpsInPlaceInTimeOrder) {
   SceneSpec scene = small_scene();
   scene.clip = testing::source_path("scenes/clips/cmu_49_03_jump_up_down_hop_one_foot.bvh");
   scene.selection.poses = 5;
-  scene.style = "expanded";
+  scene.style = Style::kExpanded;
   const RenderJobResult r = run_render_job(scene, {});
   ASSERT_TRUE(r.layout.has_value());
   EXPECT_LT(r.layout->energy_after, r.layout->energy_before);
@@ -162,7 +164,7 @@ TEST(Strobe, TheExpandedLayoutSeparatesJumpsInPlaceInTimeOrder) {
   std::sort(by_time.begin(), by_time.end());
   for (size_t i = 1; i < by_time.size(); ++i) EXPECT_GT(by_time[i].second, by_time[i - 1].second) << i;
   SceneSpec plain = scene;
-  plain.style = "plain";
+  plain.style = Style::kPlain;
   EXPECT_FLOAT_EQ(run_render_job(plain, {}).panels[0].scene.world.floor.height, r.panels[0].scene.world.floor.height);
 }
 
@@ -182,7 +184,7 @@ TEST(Strobe, PropsAreDrawnButLeftOutOfTheReport) {
   std::ofstream(dir / "box.obj") << "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nv -1 2 -1\nv 1 2 -1\nv 1 2 1\nv -1 2 1\n"
                                     "f 1 2 3 4\nf 8 7 6 5\nf 1 5 6 2\nf 2 6 7 3\nf 3 7 8 4\nf 4 8 5 1\n";
   SceneSpec scene = small_scene();
-  scene.style = "plain";
+  scene.style = Style::kPlain;
   scene.selection.poses = 3;
   PropSpec box;
   box.obj = (dir / "box.obj").string();
@@ -207,8 +209,8 @@ TEST(Strobe, AnAlphaImageHasAShadowCatcherFloor) {
   SceneSpec scene = small_scene();
   scene.image.alpha = true;
   const Rig rig = make_mannequin(hop().skeleton);
-  EXPECT_TRUE(build_strobe(hop(), some_poses(), rig, scene, default_materials()).world.floor.shadow_catcher);
-  EXPECT_FALSE(build_strobe(hop(), some_poses(), rig, small_scene(), default_materials()).world.floor.shadow_catcher);
+  EXPECT_TRUE(build_strobe(hop(), some_poses(), rig, scene, kSmall, default_materials()).world.floor.shadow_catcher);
+  EXPECT_FALSE(build_strobe(hop(), some_poses(), rig, small_scene(), kSmall, default_materials()).world.floor.shadow_catcher);
 }
 
 }  // namespace

@@ -15,7 +15,7 @@ namespace {
 SceneSpec hop_scene(const std::string& style, int width, int height) {
   SceneSpec s;
   s.clip = testing::source_path("scenes/clips/cmu_131_04_start_hop_stop.bvh");
-  s.style = style;
+  s.style = *find_style(style);
   s.image.width = width;
   s.image.height = height;
   s.image.spp = 1;
@@ -25,25 +25,6 @@ SceneSpec hop_scene(const std::string& style, int width, int height) {
 
 bool inside(const PageRect& outer, const std::array<int, 4>& box) {
   return box[0] >= outer.x && box[1] >= outer.y && box[2] <= outer.x + outer.width && box[3] <= outer.y + outer.height;
-}
-
-TEST(Styles, ASizeLeftOutIsTheStylesOwnAndOneSideKeepsItsProportions) {
-  SceneSpec s;
-  s.style = "thumbnail";
-  EXPECT_EQ(style_size(s, 7), std::make_pair(320, 180));
-  s.image.width = 640;
-  EXPECT_EQ(style_size(s, 7), std::make_pair(640, 360));
-  s.image.width = 0;
-  s.image.height = 90;
-  EXPECT_EQ(style_size(s, 7), std::make_pair(160, 90));
-  s.style = "strip";
-  s.image.height = 0;
-  EXPECT_EQ(style_size(s, 5), std::make_pair(240 * 5 + 32, 420)) << "240 x 420 a panel and the margins";
-  s.style = "panels";
-  EXPECT_EQ(style_size(s, 4, {1600, 1200}), std::make_pair(1600, 1200)) << "the template's page";
-  s.image.width = 100;
-  s.image.height = 50;
-  EXPECT_EQ(style_size(s, 4, {1600, 1200}), std::make_pair(100, 50)) << "both sides given: as given";
 }
 
 TEST(Styles, AStripShowsTheRankedPosesOneAPanelInTimeOrderWithOneView) {
@@ -146,7 +127,7 @@ TEST(Styles, AThumbnailIsSmallWithRankOneOpaqueAndGhostsBehind) {
   const RenderJobResult r = run_render_job(scene, {});
   EXPECT_EQ(r.page.width, 320);
   EXPECT_EQ(r.page.height, 180);
-  EXPECT_EQ(r.scene.image.spp, 8);
+  EXPECT_EQ(r.plan.spp, 16) << "an spp asked for is honoured";
   ASSERT_FALSE(r.report.poses.empty());
   EXPECT_LE(r.report.poses.size(), 3u);
   for (const PoseReport& p : r.report.poses) {
@@ -156,7 +137,7 @@ TEST(Styles, AThumbnailIsSmallWithRankOneOpaqueAndGhostsBehind) {
       EXPECT_LT(p.opacity, 1.0f);
     }
   }
-  scene.thumbnail_poses = 1;
+  scene.selection.poses = 1;
   const RenderJobResult one = run_render_job(scene, {});
   ASSERT_EQ(one.report.poses.size(), 1u);
   EXPECT_EQ(one.report.poses[0].rank, 1);
@@ -187,7 +168,7 @@ TEST(Styles, CuesRunInFrontOfThePosesInsideThePicture) {
 TEST(Styles, SegmentsGiveAWindingWalkOneViewAPartAndAMap) {
   SceneSpec scene = hop_scene("segments", 480, 270);
   scene.clip = testing::source_path("scenes/clips/cmu_09_12_navigate_walk_forward_backward_sideways.bvh");
-  scene.segment_poses = 2;
+  scene.selection.poses = 2;
   scene.extra_poses = 0;
   const RenderJobResult r = run_render_job(scene, {});
   ASSERT_GE(r.segments.size(), 2u);

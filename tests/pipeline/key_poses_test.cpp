@@ -91,5 +91,47 @@ TEST(KeyPoses, RequestsThatCannotBeMetAreInputErrors) {
   EXPECT_THROW(find_key_poses(walk(), poses(0, KeyPoseMethod::kUniform)), InputError);
 }
 
+std::string refusal(const KeyPoseOptions& o) {
+  try {
+    find_key_poses(walk(), o);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "<selected>";
+}
+
+// Every setting × method a method would not use is refused; every one it uses is honoured.
+TEST(KeyPoses, SettingsAMethodDoesNotUseAreRefused) {
+  for (const KeyPoseMethod m : all_key_pose_methods()) {
+    const std::string name = key_pose_method_name(m);
+    SCOPED_TRACE(name);
+    const bool reduces = m == KeyPoseMethod::kRmds || m == KeyPoseMethod::kMds || m == KeyPoseMethod::kClassical || m == KeyPoseMethod::kPca;
+    const bool matrices = reduces && m != KeyPoseMethod::kPca;
+    const bool paper = m != KeyPoseMethod::kUniform && m != KeyPoseMethod::kSimplify && m != KeyPoseMethod::kKmedoids;
+    KeyPoseOptions dims = poses(3, m);
+    dims.embedding.dims = 3;
+    EXPECT_EQ(refusal(dims) == "<selected>", reduces) << refusal(dims);
+    KeyPoseOptions window = poses(3, m);
+    window.embedding.affinity.time_window = true;
+    EXPECT_EQ(refusal(window) == "<selected>", matrices) << refusal(window);
+    KeyPoseOptions prior = poses(3, m);
+    prior.prior_frames = {120};
+    EXPECT_EQ(refusal(prior) == "<selected>", paper) << refusal(prior);
+    KeyPoseOptions delta = poses(3, m);
+    delta.delta_seconds = 0.2;
+    EXPECT_EQ(refusal(delta) == "<selected>", paper) << refusal(delta);
+    KeyPoseOptions gamma = poses(3, m);
+    gamma.gamma_seconds = 0.2;
+    EXPECT_EQ(refusal(gamma) == "<selected>", paper) << refusal(gamma);
+  }
+  KeyPoseOptions uniform = poses(3, KeyPoseMethod::kUniform);
+  uniform.embedding.dims = 4;
+  EXPECT_EQ(refusal(uniform), "method 'uniform' reduces no dimensions, so dims does not apply; it is for rmds, mds, classical or pca");
+  KeyPoseOptions kmedoids = poses(3, KeyPoseMethod::kKmedoids);
+  kmedoids.prior_frames = {120};
+  EXPECT_EQ(refusal(kmedoids),
+            "method 'kmedoids' is a baseline without the paper's selection (Eq. 6-8), so priors does not apply; it is for rmds, mds, classical, pca or raw");
+}
+
 }  // namespace
 }  // namespace synopsis
