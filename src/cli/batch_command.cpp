@@ -26,9 +26,18 @@
 // (naming the file) and an error cell on the sheet; the rest go on. At the end each failure is one
 // line on stderr and the exit code is 1. Bad arguments, a missing DIR or one without clips are
 // InputErrors (exit 2) before anything is written.
+//
+// Stopping. SIGINT or SIGTERM stops the run cleanly: no new clip is started, the clips in
+// progress finish, and the manifest and sheet are written for the clips done, so a later run
+// resumes from there; the exit code is then 128 + the signal (130, 143). A second signal stops at
+// once, as the default action would; every file is written atomically, so that too leaves no
+// partial file, only the clips in flight undone.
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
@@ -67,6 +76,40 @@ struct BatchCommand {
 };
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// The signal that asked the run to stop, 0 while none has. Set from the handler: a lock-free
+// atomic store is all a handler may do besides write(2).
+std::atomic<int> stop_signal{0};
+static_assert(std::atomic<int>::is_always_lock_free);
+
+extern "C" void request_stop(int signal) {
+  stop_signal.store(signal);
+  constexpr char kMessage[] = "\nbatch: stopping after the clips in progress (interrupt again to stop at once)\n";
+  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, kMessage, sizeof kMessage - 1);
+}
+
+// SIGINT and SIGTERM ask the run to stop while it lives; the handler is reset to the default by
+// the first signal (SA_RESETHAND), so a second one ends the process.
+class StopOnSignals {
+ public:
+  StopOnSignals() {
+    struct sigaction action {};
+    action.sa_handler = request_stop;
+    action.sa_flags = SA_RESETHAND;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &saved_int_);
+    sigaction(SIGTERM, &action, &saved_term_);
+  }
+  ~StopOnSignals() {
+    sigaction(SIGINT, &saved_int_, nullptr);
+    sigaction(SIGTERM, &saved_term_, nullptr);
+  }
+  StopOnSignals(const StopOnSignals&) = delete;
+  StopOnSignals& operator=(const StopOnSignals&) = delete;
+
+ private:
+  struct sigaction saved_int_ {}, saved_term_ {};
+};
 
 // The scene every clip of the run shares (its clip is set per clip).
 SceneSpec base_scene(const BatchCommand& cmd) {
@@ -135,15 +178,20 @@ struct BatchRun {
     return e;
   }
 
+  // The entries of the clips finished so far, in the library's order.
+  std::vector<BatchEntry> done() const {
+    std::vector<BatchEntry> out;
+    for (size_t k = 0; k < entries.size(); ++k)
+      if (finished[k]) out.push_back(entries[k]);
+    return out;
+  }
+
   // Records clip i as finished and rewrites the manifest of the finished clips if it is time.
   void finish(size_t i) {
     std::lock_guard lock(mutex);
     finished[i] = 1;
     if (Clock::now() - last_checkpoint < kCheckpoint) return;
-    std::vector<BatchEntry> done;
-    for (size_t k = 0; k < entries.size(); ++k)
-      if (finished[k]) done.push_back(entries[k]);
-    write_manifest(outdir, suffix, done);
+    write_manifest(outdir, suffix, done());
     last_checkpoint = Clock::now();
   }
 
@@ -154,7 +202,7 @@ struct BatchRun {
     std::vector<std::exception_ptr> failures(static_cast<size_t>(jobs));
     const auto worker = [&](size_t job) {
       try {
-        for (size_t i = next++; i < clips.size(); i = next++) {
+        for (size_t i = next++; i < clips.size() && stop_signal.load() == 0; i = next++) {
           progress.set_label(clips[i].relative);
           entries[i] = process(clips[i]);
           progress.advance();
@@ -203,15 +251,19 @@ void run_batch(const BatchCommand& cmd) {
   const int jobs = std::clamp(cmd.jobs, 1, std::max(n, 1));
   const int cores = cmd.threads > 0 ? cmd.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   set_thread_count(std::max(1, cores / jobs));
+  stop_signal.store(0);
   {
+    const StopOnSignals stop;
     Progress progress(n);
     run.run(jobs, progress);
   }  // the bar's line is finished before anything else is printed
-  write_manifest(run.outdir, run.suffix, run.entries);
+  const int stopped_by = stop_signal.load();
+  const std::vector<BatchEntry> entries = run.done();
+  write_manifest(run.outdir, run.suffix, entries);
 
   std::vector<ContactSheetEntry> cells;
   int rendered = 0, current = 0, failed = 0;
-  for (const BatchEntry& e : run.entries) {
+  for (const BatchEntry& e : entries) {
     const bool error = e.status == EntryStatus::kError;
     cells.push_back({error ? fs::path() : run.outdir / *e.output, e.clip, error});
     rendered += e.status == EntryStatus::kRendered;
@@ -224,17 +276,21 @@ void run_batch(const BatchCommand& cmd) {
                 (shard.whole() ? count
                                : "shard " + std::to_string(shard.index) + " of " + std::to_string(shard.count) + ", " +
                                      std::to_string(n) + " of " + std::to_string(library.size()) + " clips");
+  if (static_cast<int>(entries.size()) < n) sheet.title += ", stopped after " + std::to_string(entries.size());
   sheet.cell_width = kCellWidth;
   const StylePlan plan = plan_style(scene);
   sheet.cell_height = std::clamp(static_cast<int>(std::lround(static_cast<double>(kCellWidth) * plan.height / plan.width)), 60, 480);
   write_contact_sheet(run.outdir / ("contact-sheet" + run.suffix + ".png"), cells, sheet);
 
-  for (const BatchEntry& e : run.entries)
+  for (const BatchEntry& e : entries)
     if (e.status == EntryStatus::kError) std::fprintf(stderr, "batch: %s\n", e.error.c_str());
   const double seconds = seconds_since(start);
-  std::printf("%d clips: %d rendered, %d up to date, %d failed, %.1f s (%.2f clips/s)\n", n, rendered, current, failed, seconds,
-              seconds > 0 ? n / seconds : 0.0);
+  const int finished = static_cast<int>(entries.size());
+  std::printf("%d clips: %d rendered, %d up to date, %d failed%s, %.1f s (%.2f clips/s)\n", n, rendered, current, failed,
+              finished < n ? (", " + std::to_string(n - finished) + " not started: stopped").c_str() : "", seconds,
+              seconds > 0 ? finished / seconds : 0.0);
   std::fflush(stdout);
+  if (stopped_by != 0) throw ExitStatus{128 + stopped_by};
   if (failed > 0) throw ExitStatus{1};
 }
 

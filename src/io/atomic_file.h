@@ -1,10 +1,13 @@
 // atomic_file.h — every file synopsis writes appears whole or not at all.
 //
 // What it promises:
-//   The content goes to a temporary file in the target's folder (the same file system, so the
-//   final rename is atomic), is flushed to disk, and is then renamed over the target. Missing
+//   The content goes to an unnamed file in the target's folder (O_TMPFILE; the same file system),
+//   is flushed to disk, and then gets the target's name: linked there when there is no file yet,
+//   else linked to a hidden temporary name and renamed over the target in one step. Missing
 //   parent folders are created. A reader sees either the old file or the complete new one, never
-//   a half-written one, even if the process dies mid-write.
+//   a half-written one, and a process killed at any moment (SIGKILL included) leaves neither a
+//   partial file nor a temporary one behind, but for the instant between that link and the
+//   rename. A file system without O_TMPFILE gets the named temporary from the start.
 //
 // On failure:
 //   The temporary file is removed and an existing target is left untouched. Failing to create a

@@ -1,6 +1,11 @@
 #include "io/atomic_file.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <csignal>
 
 #include <filesystem>
 #include <fstream>
@@ -55,6 +60,39 @@ TEST(AtomicFile, AFailingWriterLeavesTheOldFileAndNoTemporary) {
                std::runtime_error);
   EXPECT_EQ(slurp(target), "old content");
   EXPECT_EQ(names_in(dir), std::vector<std::string>{"out.txt"});
+}
+
+// A process killed in the middle of a write (SIGKILL: no handler, no cleanup) leaves the old file
+// whole and nothing else, neither a partial file nor a temporary.
+TEST(AtomicFile, AProcessKilledMidWriteLeavesTheOldFileAndNothingElse) {
+  const fs::path dir = testing::scratch_dir("atomic_kill");
+  const fs::path target = dir / "out.txt", fresh = dir / "new.txt";
+  write_file_atomically(target, "old content");
+  for (const fs::path& path : {target, fresh}) {
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      write_file_atomically(path, [](std::ostream& out) {
+        out << std::string(1 << 20, 'n');
+        out.flush();
+        raise(SIGKILL);
+      });
+      _exit(0);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  }
+  EXPECT_EQ(slurp(target), "old content");
+  EXPECT_EQ(names_in(dir), std::vector<std::string>{"out.txt"});
+}
+
+TEST(AtomicFile, NewFilesGetTheUsualPermissions) {
+  const fs::path dir = testing::scratch_dir("atomic_mode");
+  const mode_t mask = umask(022);
+  write_file_atomically(dir / "a.txt", "x");
+  umask(mask);
+  EXPECT_EQ(fs::status(dir / "a.txt").permissions(), fs::perms(0644));
 }
 
 TEST(AtomicFile, AFailedRenameIsAnInputErrorAndCleansUp) {
