@@ -72,7 +72,7 @@ struct BatchCommand {
   AnalysisOptions analysis;
   std::optional<int> width, height, spp, poses, seed;
   int jobs = 1, threads = 0;
-  bool force = false;
+  bool force = false, native_kernels = false;
 };
 
 double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
@@ -123,6 +123,7 @@ SceneSpec base_scene(const BatchCommand& cmd) {
   if (cmd.spp) s.image.spp = *cmd.spp;
   if (cmd.seed) s.image.seed = *cmd.seed;
   if (cmd.poses) s.selection.poses = *cmd.poses;
+  s.image.native_kernels = cmd.native_kernels;
   return s;
 }
 
@@ -315,6 +316,8 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--shard", state->shard,
                   "Take only shard I of N (e.g. 2/8): the clips whose path hashes to it, for spreading a library over machines");
   cmd->add_flag("--force", state->force, "Render every clip, even those whose picture is up to date");
+  cmd->add_flag("--native-kernels", state->native_kernels,
+                "Embree's widest kernels for this CPU: faster, but the bytes may differ a little from another CPU's");
   cmd->add_option("--width", state->width, "Picture width in pixels (with --height)")->check(up_to_limit(8, Limit::kImageSide));
   cmd->add_option("--height", state->height, "Picture height in pixels (with --width)")->check(up_to_limit(8, Limit::kImageSide));
   cmd->add_option("--spp", state->spp, "Samples per pixel")->check(up_to_limit(1, Limit::kSpp));

@@ -59,6 +59,7 @@ std::string settings_fingerprint(const SceneSpec& s, const AspectOptions& a) {
   j["size"] = J{plan.width, plan.height};
   j["spp"] = plan.spp;
   j["seed"] = s.image.seed;
+  j["kernels"] = s.image.native_kernels ? "native" : "portable";
   j["poses"] = plan.poses;
   j["method"] = s.selection.method;
   j["analysis"] = {{"rate", a.analysis_rate},          {"keep_reference_frame", a.keep_reference_frame},

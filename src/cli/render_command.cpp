@@ -34,7 +34,7 @@ struct RenderCommand {
   std::optional<int> poses, width, height, spp, seed, segments;
   std::vector<int> rows;
   int threads = 0;
-  bool no_outline = false, alpha = false, trajectory = false, arrow = false;
+  bool no_outline = false, alpha = false, trajectory = false, arrow = false, native_kernels = false;
 };
 
 bool is_scene(const std::string& path) { return std::filesystem::path(path).extension() == ".json"; }
@@ -69,6 +69,7 @@ SceneSpec scene_of(const RenderCommand& cmd) {
   if (cmd.seed) s.image.seed = *cmd.seed;
   if (cmd.no_outline) s.outline = false;
   if (cmd.alpha) s.image.alpha = true;
+  if (cmd.native_kernels) s.image.native_kernels = true;
   if (!cmd.rig_mesh.empty() || !cmd.rig_map.empty()) {
     if (cmd.rig_mesh.empty() || cmd.rig_map.empty()) throw InputError("render: --mesh and --rig-map go together");
     s.rig = {RigSpec::Kind::kObj, cmd.rig_mesh, cmd.rig_map};
@@ -198,6 +199,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--rig-map", state->rig_map, "The joint map binding --mesh (e.g. scenes/rigs/makehuman_cmu.json)");
   cmd->add_flag("--no-outline", state->no_outline, "No ink lines");
   cmd->add_flag("--alpha", state->alpha, "PNG with a transparent background");
+  cmd->add_flag("--native-kernels", state->native_kernels,
+                "Embree's widest kernels for this CPU: faster, but the bytes may differ a little from another CPU's");
   cmd->add_option("--asf", state->asf, "Skeleton (.asf) for an .amc clip, if not found beside it");
   cmd->add_option("--scale", state->scale, "Multiply every length of the clip by this factor")->check(kScaleRange);
   cmd->add_option("--threads", state->threads, "Worker threads (0 = all cores); the output does not depend on it")

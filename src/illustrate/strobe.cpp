@@ -181,6 +181,7 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
   s.options.spp = picture.spp;
   s.options.seed = static_cast<std::uint64_t>(scene.image.seed);
   s.options.outline = picture.outline;
+  s.options.kernels = scene.image.native_kernels ? Kernels::kNative : Kernels::kPortable;
   return s;
 }
 

@@ -254,7 +254,7 @@ void shade_pixel(const Job& job, int x, int y, float* out, Counts& counts) {
       for (int k = 0; k < kPacket; ++k) {
         shaded[k] = 0;
         if (!valid[k]) continue;
-        const Hit& h = hits[k] = Tracer::hit(rays, k);
+        const Hit& h = hits[k] = tracer.hit(rays, k);
         const std::uint32_t s = base + static_cast<std::uint32_t>(k);
         if (h.instance == kFloorHit) {
           const Eigen::Vector3f origin(rays.ray.org_x[k], rays.ray.org_y[k], rays.ray.org_z[k]);
@@ -317,7 +317,7 @@ void shade_pixel(const Job& job, int x, int y, float* out, Counts& counts) {
 
 }  // namespace
 
-Renderer::Renderer() : tracer_(std::make_unique<Tracer>()) {}
+Renderer::Renderer() = default;
 Renderer::~Renderer() = default;
 
 Frame Renderer::render(const World& world, const Camera& camera, const RenderOptions& options) {
@@ -325,6 +325,10 @@ Frame Renderer::render(const World& world, const Camera& camera, const RenderOpt
   validate(world);
   validate(camera);
   check_options(options);
+  if (!tracer_ || kernels_ != options.kernels) {
+    tracer_ = std::make_unique<Tracer>(options.kernels);
+    kernels_ = options.kernels;
+  }
   Frame frame;
   frame.stats.build_seconds = tracer_->sync(world);
   const Job job{world,          camera, options, *tracer_, Lighting(world), CameraRays(camera, options.width, options.height),

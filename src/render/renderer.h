@@ -76,6 +76,16 @@ namespace render_detail {
 class Tracer;
 }
 
+// Which of Embree's vector kernels trace the rays. Embree's kernels for different instruction
+// sets round differently in the last bits (approximate reciprocals; FMA in AVX2 and up), and a
+// grazing shadow ray can then hit in one and miss in another: a few pixels a picture differ.
+//   kPortable  Embree's AVX2 kernels on every CPU that has AVX2 (every x86-64 CPU made since
+//              about 2015, AVX-512 ones included), so a picture is the same bytes on each of them.
+//              Measured here (AVX-512 CPU): the AVX-512 kernels are ~10% faster.
+//   kNative    the widest kernels the CPU has: fastest, same bytes only on the same kind of CPU.
+// A CPU without AVX2 runs its best kernels either way.
+enum class Kernels { kPortable, kNative };
+
 struct RenderOptions {
   int width = 640;
   int height = 360;
@@ -86,6 +96,7 @@ struct RenderOptions {
   bool outline = false;
   Eigen::Vector3f ink{0.02f, 0.02f, 0.025f};  // linear
   float crease_angle = 55.0f;                 // degrees
+  Kernels kernels = Kernels::kPortable;
   // Called from the render threads after each finished tile with its pixel count (a progress
   // bar); must be thread-safe. Not part of the picture.
   std::function<void(int pixels)> on_tile;
@@ -104,7 +115,8 @@ class Renderer {
   Frame render(const World& world, const Camera& camera, const RenderOptions& options);
 
  private:
-  std::unique_ptr<render_detail::Tracer> tracer_;
+  std::unique_ptr<render_detail::Tracer> tracer_;  // made by the first render, anew if the kernels change
+  Kernels kernels_ = Kernels::kPortable;
 };
 
 // One-off render (builds the scene and drops it).

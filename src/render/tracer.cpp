@@ -55,20 +55,44 @@ void collect_filter(const RTCFilterFunctionNArguments* args) {
     args->valid[i] = 0;
     const unsigned geom = RTCHitN_geomID(args->hit, args->N, i);
     const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
-    const float t = RTCRayN_tfar(args->ray, args->N, i);
+    const Hit hit = q.tracer->exact_hit(
+        {static_cast<int>(geom), prim, RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i), RTCRayN_tfar(args->ray, args->N, i)},
+        {RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i), RTCRayN_org_z(args->ray, args->N, i)},
+        {RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i), RTCRayN_dir_z(args->ray, args->N, i)});
     const std::uint64_t bit = std::uint64_t{1} << geom;
     Hit& h = c.nearest[geom];
-    if (!(c.mask & bit) || t < h.t || (t == h.t && prim < h.prim)) {
-      h = {static_cast<int>(geom), prim, RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i), t};
+    if (!(c.mask & bit) || hit.t < h.t || (hit.t == h.t && prim < h.prim)) {
+      h = hit;
       c.mask |= bit;
     }
   }
 }
 
+// Lanes outside `valid` made well-formed and inactive (tnear > tfar). Embree's packet kernels
+// skip them by the mask, but a CPU without 16-wide kernels (anything short of AVX-512) runs a
+// 16-ray packet through the ray-stream path, which ignores the mask and takes every lane with
+// tnear <= tfar as a ray: left as they were, the lanes' leftover or uninitialised values would be
+// traced, or trip Embree's own checks.
+template <class Rays>
+void disable_inactive(const int* valid, Rays& rays) {
+  for (int k = 0; k < kPacket; ++k) {
+    if (valid[k]) continue;
+    rays.org_x[k] = rays.org_y[k] = rays.org_z[k] = 0.0f;
+    rays.dir_x[k] = rays.dir_y[k] = 0.0f;
+    rays.dir_z[k] = 1.0f;
+    rays.tnear[k] = 0.0f;
+    rays.tfar[k] = -kInf;
+    rays.time[k] = 0.0f;
+    rays.mask[k] = 0u;
+    rays.id[k] = static_cast<unsigned>(k);
+    rays.flags[k] = 0u;
+  }
+}
+
 }  // namespace
 
-Tracer::Tracer() {
-  device_ = rtcNewDevice("threads=1");
+Tracer::Tracer(Kernels kernels) {
+  device_ = rtcNewDevice(kernels == Kernels::kPortable ? "threads=1,isa=avx2" : "threads=1");
   if (!device_) throw InternalError("Embree could not create a device");
   scene_ = rtcNewScene(device_);
   rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
@@ -173,7 +197,24 @@ double Tracer::sync(const World& world) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+Hit Tracer::exact_hit(const Hit& embree, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir) const {
+  const ShadingTriangle& tri = triangle(embree.instance, embree.prim);
+  const Eigen::Vector3d o = origin.cast<double>(), d = dir.cast<double>();
+  const Eigen::Vector3d e1 = tri.e1.cast<double>(), e2 = tri.e2.cast<double>();
+  const Eigen::Vector3d p = d.cross(e2);
+  const double det = e1.dot(p);
+  if (!(std::abs(det) > 1e-30)) return embree;
+  const Eigen::Vector3d s = o - tri.p0.cast<double>();
+  const Eigen::Vector3d q = s.cross(e1);
+  const double u = s.dot(p) / det, v = d.dot(q) / det, t = e2.dot(q) / det;
+  if (!std::isfinite(u) || !std::isfinite(v) || !std::isfinite(t)) return embree;
+  // Robust traversal admits hits a hair outside the triangle; keep them on its edge.
+  const double uc = std::clamp(u, 0.0, 1.0), vc = std::clamp(v, 0.0, 1.0 - uc);
+  return {embree.instance, embree.prim, static_cast<float>(uc), static_cast<float>(vc), static_cast<float>(t)};
+}
+
 void Tracer::intersect16(const int* valid, RTCRayHit16& rays, QueryContext& ctx) const {
+  disable_inactive(valid, rays.ray);
   rtcIntersect16(valid, scene_, &ctx.rtc, &rays);
 }
 
@@ -218,6 +259,7 @@ bool Tracer::settle(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, f
 
 void Tracer::transmittance16(const int* valid, RTCRay16& rays, QueryContext& ctx, float* out) const {
   for (int k = 0; k < kPacket; ++k) ctx.crossed[k] = 0;
+  disable_inactive(valid, rays);
   rtcOccluded16(valid, scene_, &ctx.rtc, &rays);
   for (int k = 0; k < kPacket; ++k) {
     if (!valid[k]) continue;
@@ -254,6 +296,7 @@ void Tracer::collect(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, 
   ctx.rtc.filter = collect_filter;
   ctx.skip[0] = 0;
   ctx.collected = &out;
+  ctx.tracer = this;
   rtcIntersect1(scene_, &ctx.rtc, &rh);
 }
 

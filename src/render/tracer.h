@@ -15,7 +15,9 @@
 // threads (here, on 2 cores, 1 and 2 threads gave the same answers), so the device is created
 // with "threads=1" and the tree, and with it every output byte, is a function of the scene
 // alone. A MEDIUM build of 140k triangles takes 0.05-0.1 s on one core, small next to any
-// render.
+// render. The kernels are pinned to AVX2 unless asked otherwise (renderer.h Kernels), and every
+// hit's distance and barycentrics are recomputed here (exact_hit), so what Embree's kernels round
+// differently from one CPU to another does not reach the shading.
 // RTC_SCENE_FLAG_ROBUST keeps rays from slipping between the triangles of a closed mesh.
 //
 // Transparency, in the traversal (no re-tracing of passed surfaces):
@@ -47,6 +49,7 @@
 #include <limits>
 #include <vector>
 
+#include "render/renderer.h"
 #include "render/world.h"
 
 namespace synopsis::render_detail {
@@ -82,11 +85,12 @@ struct QueryContext {
   std::uint64_t skip[kPacket];     // intersect16: ghosts each ray passes through
   std::uint64_t crossed[kPacket];  // transmittance16: ghosts each ray crossed
   Collected* collected;            // collect
+  const class Tracer* tracer;      // collect: exact_hit of every hit recorded
 };
 
 class Tracer {
  public:
-  Tracer();
+  explicit Tracer(Kernels kernels = Kernels::kPortable);
   ~Tracer();
   Tracer(const Tracer&) = delete;
   Tracer& operator=(const Tracer&) = delete;
@@ -98,13 +102,23 @@ class Tracer {
   // where it stops (floor_distance() or +inf); ctx.skip[k] names the ghosts ray k passes.
   // ray.id must be the lane index.
   void intersect16(const int* valid, RTCRayHit16& rays, QueryContext& ctx) const;
-  // Hit of lane k: kFloorHit when the ray reached the floor tfar it was given.
-  static Hit hit(const RTCRayHit16& rays, int lane) {
+  // Hit of lane k: kFloorHit when the ray reached the floor tfar it was given. A triangle's hit
+  // is exact_hit() of the triangle Embree found.
+  Hit hit(const RTCRayHit16& rays, int lane) const {
     const float t = rays.ray.tfar[lane];
-    if (rays.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID)
-      return {static_cast<int>(rays.hit.geomID[lane]), rays.hit.primID[lane], rays.hit.u[lane], rays.hit.v[lane], t};
+    if (rays.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) {
+      const Hit embree{static_cast<int>(rays.hit.geomID[lane]), rays.hit.primID[lane], rays.hit.u[lane], rays.hit.v[lane], t};
+      return exact_hit(embree, {rays.ray.org_x[lane], rays.ray.org_y[lane], rays.ray.org_z[lane]},
+                       {rays.ray.dir_x[lane], rays.ray.dir_y[lane], rays.ray.dir_z[lane]});
+    }
     return {t < std::numeric_limits<float>::infinity() ? kFloorHit : kNoInstance, 0, 0.0f, 0.0f, t};
   }
+  // The distance and barycentrics of a ray's hit on the triangle Embree found, recomputed here in
+  // double precision (Moeller-Trumbore) and rounded once. Embree's own differ from one CPU to
+  // another in the last bits (approximate reciprocals, FMA in some ISAs' kernels), and shading
+  // from them would make the picture's bytes depend on the machine; these depend only on the
+  // ray and the triangle. Embree's values are kept for a ray in the triangle's plane.
+  Hit exact_hit(const Hit& embree, const Eigen::Vector3f& origin, const Eigen::Vector3f& dir) const;
   const ShadingTriangle& triangle(int instance, unsigned prim) const { return slots_[instance].shading[prim]; }
 
   // True when the transmittance from origin along unit dir up to tmax is known without a ray,

@@ -151,6 +151,7 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   if (image.has("spp")) s.image.spp = image.integer("spp", 0, 1, int_limit(Limit::kSpp));
   s.image.seed = image.integer("seed", s.image.seed, 0, 1 << 30);
   s.image.alpha = image.boolean("alpha", false);
+  s.image.native_kernels = image.choice("kernels", "portable", {"portable", "native"}) == "native";
   image.reject_unknown_keys();
 
   s.output = relative_to(file, root.string("output", ""));

@@ -46,7 +46,8 @@
 //               "max_segments": 4},                    segments: at most this many views
 //     "image": {"width": null, "height": null,   the whole picture; left out, the style's own
 //               "spp": null, "seed": 1,          (illustrate/style_plan.h); spp: 16, thumbnail 8
-//               "alpha": false},
+//               "alpha": false,
+//               "kernels": "portable"},          or "native": render/renderer.h Kernels
 //     "output": null, "report": null      where `synopsis render SCENE` writes without -o/--report
 //   }
 // Colours are sRGB, "#RRGGBB" or [r, g, b] in [0, 1].
@@ -126,6 +127,7 @@ struct ImageSpecification {
   std::optional<int> spp;
   int seed = 1;
   bool alpha = false;
+  bool native_kernels = false;  // Embree's widest kernels instead of the portable ones
 };
 
 struct SceneSpec {

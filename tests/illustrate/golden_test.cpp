@@ -1,10 +1,12 @@
-// Every style of a bundled scene, small, against its picture in tests/golden/ within a tolerance
-// that admits another CPU's rounding but not a changed picture. On failure the new picture and
-// the diff are left in the build folder to look at.
+// Every style of a bundled scene, small, against its picture in tests/golden/, pixel for pixel:
+// with the portable kernels (render/renderer.h Kernels) a picture is the same bytes on every CPU
+// with AVX2. On failure the new picture and the diff (x 4) are left in the build folder to look
+// at; SYNOPSIS_UPDATE_GOLDEN=1 writes the new pictures over the goldens instead.
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "illustrate/render_job.h"
@@ -27,13 +29,14 @@ void expect_golden(const std::string& scene_file, const std::string& style, int 
   const std::string name = style + "_" + std::filesystem::path(scene_file).stem().string() + "_" + std::to_string(width) + "x" +
                            std::to_string(height);
   write_page(name + ".png", r.page, {});
-  OIIO::ImageBuf golden(testing::source_path("tests/golden/" + name + ".png")), fresh(name + ".png");
+  const std::string golden_path = testing::source_path("tests/golden/" + name + ".png");
+  if (std::getenv("SYNOPSIS_UPDATE_GOLDEN")) std::filesystem::copy_file(name + ".png", golden_path, std::filesystem::copy_options::overwrite_existing);
+  OIIO::ImageBuf golden(golden_path), fresh(name + ".png");
   ASSERT_TRUE(golden.read()) << "missing golden image; the new one is build/" << name << ".png";
   ASSERT_TRUE(fresh.read());
-  const OIIO::ImageBufAlgo::CompareResults c = OIIO::ImageBufAlgo::compare(fresh, golden, 0.1f, 0.1f);
-  EXPECT_LT(c.meanerror, 2.0 / 255.0) << "see build/" << name << ".png";
-  EXPECT_LE(c.nfail, 24u) << "pixels off by more than 0.1; see build/" << name << ".png";
-  if (c.meanerror >= 2.0 / 255.0 || c.nfail > 24) {
+  const OIIO::ImageBufAlgo::CompareResults c = OIIO::ImageBufAlgo::compare(fresh, golden, 0.0f, 0.0f);
+  EXPECT_EQ(c.nfail, 0u) << c.nfail << " pixels differ, by at most " << c.maxerror * 255 << " levels; see build/" << name << ".png";
+  if (c.nfail > 0) {
     OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(fresh, golden);
     diff = OIIO::ImageBufAlgo::mul(diff, 4.0f);
     diff.write(name + "_diff.png");
