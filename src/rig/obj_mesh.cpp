@@ -19,15 +19,24 @@ namespace {
 
 [[noreturn]] void fail(const std::string& file, const std::string& what) { throw InputError(file, 0, 0, what); }
 
+// A line of tinyobjloader's skin-weight extension ("vw joint weight ..."), from `begin`.
+bool weight_line(const std::string& text, size_t begin, size_t end) {
+  const size_t i = text.find_first_not_of(" \t", begin);
+  return i != std::string::npos && i + 2 < end && text[i] == 'v' && text[i + 1] == 'w' && (text[i + 2] == ' ' || text[i + 2] == '\t');
+}
+
 // The triangles the faces will make, counted on the text: "f a b c d" is 2. Refuses a face of more
-// than kMaxFaceCorners corners and a total over the limit, naming the line.
-void check_faces(const std::string& file, const std::string& text) {
+// than kMaxFaceCorners corners and a total over the limit, naming the line. Returns whether the
+// text has skin-weight lines.
+bool check_faces(const std::string& file, const std::string& text) {
+  bool weights = false;
   std::int64_t triangles = 0;
   long line = 0;
   for (size_t begin = 0; begin < text.size();) {
     size_t end = text.find('\n', begin);
     if (end == std::string::npos) end = text.size();
     ++line;
+    weights = weights || weight_line(text, begin, end);
     size_t i = text.find_first_not_of(" \t", begin);
     if (i < end && text[i] == 'f' && i + 1 < end && (text[i + 1] == ' ' || text[i + 1] == '\t')) {
       std::int64_t corners = 0;
@@ -46,6 +55,21 @@ void check_faces(const std::string& file, const std::string& text) {
     }
     begin = end + 1;
   }
+  return weights;
+}
+
+// The text without its skin-weight lines, which synopsis does not read (it weights a mesh itself,
+// obj_rig.h) and which Debian's tinyobjloader 2.0.0rc10 converts to int without a range check
+// (undefined behaviour on "vw 1 2 1e380", found by fuzzing).
+std::string without_weight_lines(const std::string& text) {
+  std::string kept;
+  for (size_t begin = 0; begin < text.size();) {
+    size_t end = text.find('\n', begin);
+    end = end == std::string::npos ? text.size() : end + 1;
+    if (!weight_line(text, begin, end)) kept.append(text, begin, end - begin);
+    begin = end;
+  }
+  return kept;
 }
 
 }  // namespace
@@ -56,12 +80,12 @@ TriangleMesh read_obj_mesh(const std::filesystem::path& path) {
 }
 
 TriangleMesh parse_obj_mesh(const std::string& path, const std::string& text) {
-  check_faces(path, text);
+  const bool weights = check_faces(path, text);
   tinyobj::ObjReaderConfig config;
   config.triangulate = true;
   config.vertex_color = false;
   tinyobj::ObjReader reader;
-  if (!reader.ParseFromString(text, "", config)) {
+  if (!reader.ParseFromString(weights ? without_weight_lines(text) : text, "", config)) {
     std::string why = reader.Error();
     while (!why.empty() && std::isspace(static_cast<unsigned char>(why.back()))) why.pop_back();
     fail(path, "not a readable OBJ: " + (why.empty() ? std::string("tinyobjloader refused it") : why));

@@ -55,13 +55,25 @@ std::pair<long, long> place(const std::string& text, size_t offset) {
 JsonReader::JsonReader(const std::string& path) : JsonReader(path, read_text_file(path, Limit::kSettingsBytes)) {}
 
 JsonReader::JsonReader(const std::string& file, const std::string& text) : file_(file) {
+  const auto reason = [](const std::string& what) {
+    const size_t colon = what.rfind(": ");
+    return colon == std::string::npos ? what : what.substr(colon + 2);
+  };
   try {
     doc_ = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     const auto [line, column] = place(text, e.byte > 0 ? e.byte - 1 : 0);
-    std::string what = e.what();
-    const size_t colon = what.rfind(": ");
-    throw InputError(file, line, column, "not valid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
+    throw InputError(file, line, column, "not valid JSON: " + reason(e.what()));
+  } catch (const nlohmann::json::exception& e) {
+    // "number overflow parsing '1e400'": a number no double holds. The error has no offset; the
+    // quoted literal's first place in the text is where it is.
+    const std::string what = e.what();
+    const size_t open = what.find('\''), close = what.rfind('\'');
+    const size_t at = open < close ? text.find(what.substr(open + 1, close - open - 1)) : std::string::npos;
+    const auto [line, column] = at == std::string::npos ? std::pair<long, long>{0, 0} : place(text, at);
+    const size_t bracket = what.find("] ");
+    throw InputError(file, line, column,
+                     "not valid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)) + " (a number no double holds)");
   }
   if (!doc_.is_object()) throw InputError(file, 0, 0, "expected a JSON object { ... } at the top");
 }

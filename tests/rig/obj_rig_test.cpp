@@ -269,6 +269,13 @@ TEST(ObjMesh, FacesAreCountedBeforeTinyObjLoaderReadsThem) {
   }
 }
 
+// Found by fuzzing: tinyobjloader turns a skin-weight line's joint into an int unchecked.
+TEST(ObjMesh, SkinWeightLinesAreSkipped) {
+  const TriangleMesh mesh = parse_obj_mesh("m.obj", "v 0 0 0\nv 1 0 0\nvw 3 2e38\nv 0 1 0\n  vw 1 0 1 1e380\nf 1 2 3\n");
+  EXPECT_EQ(mesh.vertex_count(), 3);
+  EXPECT_EQ(mesh.triangle_count(), 1);
+}
+
 TEST_F(BadObjInput, MalformedMap) {
   const std::string json = error(mesh_file(), write("broken.json", "{\"joints\": "));
   EXPECT_NE(json.find("broken.json"), std::string::npos);

@@ -29,6 +29,12 @@ TEST(JsonReader, KeysInMessagesAreEscapedPointerTokens) {
   EXPECT_EQ(json_error("{\"" + std::string(100, 'k') + "\": 1}", nothing), "f.json: /" + std::string(40, 'k') + "...: unknown key");
 }
 
+// Found by fuzzing: nlohmann reports a number overflow as out_of_range, not parse_error.
+TEST(JsonReader, ANumberNoDoubleHoldsIsAnInputErrorWithItsPlace) {
+  const auto nothing = [](const JsonObject&) {};
+  EXPECT_EQ(json_error("{\n  \"a\": 1e400}", nothing), "f.json:2:8: not valid JSON: number overflow parsing '1e400' (a number no double holds)");
+}
+
 TEST(JsonReader, WholeNumbersNeverWrapIntoRange) {
   const auto read = [](const JsonObject& o) { o.integer("n", 0, -5, 5); };
   EXPECT_EQ(json_error(R"({"n": 18446744073709551615})", read), "f.json: /n: expected a whole number in [-5, 5]");
