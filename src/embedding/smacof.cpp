@@ -416,7 +416,7 @@ Eigen::MatrixXd Smacof::guttman(const Eigen::MatrixXd& x) {
     Eigen::ArrayXd ratio(n);
     for (int b = begin; b < end; ++b) {
       // Column 0: sum_j b_ij; column c + 1: sum_j b_ij x_jc.
-      Eigen::Map<Eigen::ArrayXXd, Eigen::Aligned16> acc(partial_.data() + b * stride, n, d + 1);
+      Eigen::Map<Eigen::ArrayXXd> acc(partial_.data() + b * stride, n, d + 1);  // b * stride doubles: not always 16-byte aligned
       acc.setZero();
       for (int i = blocks_[b]; i < blocks_[b + 1]; ++i) {
         const int m = n - i - 1;
