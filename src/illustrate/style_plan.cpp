@@ -53,10 +53,10 @@ std::pair<int, int> picture_size(const SceneSpec& s, std::pair<int, int> own) {
 }
 
 // How many poses a style with a fixed count shows, or the refusal of another count.
-int fixed_poses(const SceneSpec& s, int count, const std::string& why) {
+int fixed_poses(const SceneSpec& s, int count, const std::string& why, const std::string& otherwise) {
   if (s.selection.poses && *s.selection.poses != count)
     throw InputError(why + ": poses (--poses) must be " + std::to_string(count) + " or left out, not " +
-                     std::to_string(*s.selection.poses));
+                     std::to_string(*s.selection.poses) + " (" + otherwise + ")");
   return count;
 }
 
@@ -94,7 +94,8 @@ StylePlan plan_style(const SceneSpec& s) {
       p.rows = s.rows.value_or(std::vector<int>{3, 5, 7});
       SYNOPSIS_CHECK(!p.rows.empty());
       const int rows = static_cast<int>(p.rows.size());
-      p.poses = fixed_poses(s, p.rows.back(), "rows shows the first " + std::to_string(p.rows.back()) + " ranked poses at most");
+      p.poses = fixed_poses(s, p.rows.back(), "rows shows the first " + std::to_string(p.rows.back()) + " ranked poses at most",
+                            "--rows sets the poses of each row");
       if (static_cast<std::int64_t>(rows) * p.poses > limit(Limit::kPanels))
         throw InputError("rows: " + std::to_string(rows) + " rows of " + std::to_string(p.poses) +
                          " columns are too many panels: " + over_limit(Limit::kPanels));
@@ -107,7 +108,8 @@ StylePlan plan_style(const SceneSpec& s) {
       const std::string name = s.layout.value_or("grid-2x2");
       p.layout = read_layout_file(find_layout(name, SYNOPSIS_LAYOUT_DIR));
       const int panels = static_cast<int>(p.layout->panels.size());
-      p.poses = fixed_poses(s, panels, "the layout " + name + " has " + std::to_string(panels) + " panels (another layout has another count)");
+      p.poses = fixed_poses(s, panels, "the layout " + name + " has " + std::to_string(panels) + " panels",
+                            "or choose a layout with that many panels");
       own = {p.layout->page.width, p.layout->page.height};
       if (s.background) p.layout->page.background = *s.background;
       p.background = p.layout->page.background;

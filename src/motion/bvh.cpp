@@ -144,7 +144,8 @@ class BvhParser {
     const std::int64_t poses = static_cast<std::int64_t>(frames) * skeleton_.joint_count();
     if (poses > limit(Limit::kJointPoses))
       in_.fail(frames_token, std::to_string(frames) + " frames of " + std::to_string(skeleton_.joint_count()) +
-                                 " joints are " + std::to_string(poses) + " joint poses: " + over_limit(Limit::kJointPoses));
+                                 (skeleton_.joint_count() == 1 ? " joint are " : " joints are ") + std::to_string(poses) +
+                                 " joint poses: " + over_limit(Limit::kJointPoses));
     // Each value takes at least one character and one separator, so the rest of the text bounds the
     // number of frames it can hold; checking first keeps a false count from allocating anything.
     const int channels = channel_count_;

@@ -148,14 +148,14 @@ PageTemplate parse_layout(const std::string& file, const std::string& text) {
   const std::string most = std::to_string(max_panels) + " panels (" + limit_variable(Limit::kPanels) + " raises it)";
   if (given[0] == "grid") {
     const JsonObject grid = root.object("grid");
-    const int rows = grid.integer("rows", 1, 1, max_panels);
-    const int columns = grid.integer("columns", 1, 1, max_panels);
+    const int rows = grid.integer("rows", 1, 1, 1 << 20);
+    const int columns = grid.integer("columns", 1, 1, 1 << 20);
     grid.reject_unknown_keys();
     if (static_cast<std::int64_t>(rows) * columns > max_panels)
       grid.fail("columns", "at most " + most + ", found " + std::to_string(rows) + " x " + std::to_string(columns));
     t.panels = row_slots(std::vector<int>(static_cast<size_t>(rows), columns));
   } else if (given[0] == "rows") {
-    const std::vector<int> counts = root.integers("rows", 1, max_panels);
+    const std::vector<int> counts = root.integers("rows", 1, 1 << 20);
     if (counts.empty()) root.fail("rows", "the panels of each row, e.g. [1, 3, 2], found []");
     std::int64_t total = 0;
     for (int n : counts) total += n;

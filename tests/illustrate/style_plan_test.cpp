@@ -116,10 +116,10 @@ TEST(StylePlan, WhatAStyleWouldNotHonourIsRefused) {
 
   s = of(Style::kPanels);
   s.selection.poses = 2;
-  EXPECT_EQ(refusal(s), "the layout grid-2x2 has 4 panels (another layout has another count): poses (--poses) must be 4 or left out, not 2");
+  EXPECT_EQ(refusal(s), "the layout grid-2x2 has 4 panels: poses (--poses) must be 4 or left out, not 2 (or choose a layout with that many panels)");
   s = of(Style::kRows);
   s.selection.poses = 9;
-  EXPECT_EQ(refusal(s), "rows shows the first 7 ranked poses at most: poses (--poses) must be 7 or left out, not 9");
+  EXPECT_EQ(refusal(s), "rows shows the first 7 ranked poses at most: poses (--poses) must be 7 or left out, not 9 (--rows sets the poses of each row)");
   s = of(Style::kRows);
   s.rows = std::vector<int>{30, 40};
   EXPECT_EQ(refusal(s), "rows: 2 rows of 40 columns are too many panels: the limit is 64 (SYNOPSIS_MAX_PANELS raises it)");

@@ -394,8 +394,8 @@ TEST(LayoutFile, BadLayoutsNameTheFileTheFieldAndWhatWasExpected) {
   EXPECT_EQ(error_of(R"({"rows": [1], "panels": []})"),
             "layout/l.json: /panels: expected one panel arrangement only, found both \"rows\" and \"panels\"");
   // Rows and columns, at least one panel.
-  EXPECT_EQ(error_of(R"({"grid": {"rows": 0, "columns": 2}})"), "layout/l.json: /grid/rows: expected a whole number in [1, 64]");
-  EXPECT_EQ(error_of(R"({"rows": [2, 0]})"), "layout/l.json: /rows: expected an array of whole numbers in [1, 64]");
+  EXPECT_EQ(error_of(R"({"grid": {"rows": 0, "columns": 2}})"), "layout/l.json: /grid/rows: expected a whole number in [1, 1048576]");
+  EXPECT_EQ(error_of(R"({"rows": [2, 0]})"), "layout/l.json: /rows: expected an array of whole numbers in [1, 1048576]");
   EXPECT_EQ(error_of(R"({"rows": []})"), "layout/l.json: /rows: expected the panels of each row, e.g. [1, 3, 2], found []");
   EXPECT_EQ(error_of(R"({"panels": []})"), "layout/l.json: /panels: expected at least one panel, found []");
   // Rects: outside [0, 1], not 4 numbers, empty, past the edge.
