@@ -1,18 +1,10 @@
-// BVH text -> Skeleton + Motion, then what `synopsis info` computes from it (forward kinematics
-// of every frame, the reference-frame detection, the units guess).
+// BVH text -> Skeleton + Motion, then what `synopsis info` computes from it.
+#include "clip_summary_of.h"
 #include "fuzz_input.h"
 #include "motion/bvh.h"
-#include "motion/clip_summary.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace synopsis;
-  fuzz::accept([&] {
-    BvhData bvh = parse_bvh(fuzz::text_of(data, size), "fuzz.bvh");
-    Clip clip;
-    clip.path = "fuzz.bvh";
-    clip.skeleton = std::move(bvh.skeleton);
-    clip.motion = std::move(bvh.motion);
-    summarize(clip);
-  });
+  fuzz::accept([&] { fuzz::summarize_read(parse_bvh(fuzz::text_of(data, size), "fuzz.bvh"), ClipFormat::kBvh); });
   return 0;
 }
