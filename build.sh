@@ -3,7 +3,8 @@
 #   ./build.sh               install + Release build (build/synopsis)
 #   ./build.sh test          install + Release build + the whole test suite
 #   ./build.sh sanitize      the test suite built with clang under ASan + UBSan (build-sanitize/)
-#   ./build.sh fuzz SECONDS  every fuzz target for SECONDS each, from the sanitizer tree
+#   ./build.sh fuzz SECONDS  every fuzz target for SECONDS each, from the sanitizer tree; "ci"
+#                            instead of SECONDS: a fixed number of runs from seed 1 (fuzz/run.sh)
 #   ./build.sh tsan          the threaded tests under ThreadSanitizer (build-tsan/)
 set -euo pipefail
 cd "$(dirname "$0")"
@@ -47,7 +48,7 @@ case "$mode" in
     ;;
   fuzz)
     clang_tree build-sanitize -DSYNOPSIS_SANITIZE=ON -DSYNOPSIS_FUZZ=ON
-    fuzz/run.sh "${2:?seconds per target}" build-sanitize
+    fuzz/run.sh build-sanitize "${2:?seconds per target, or ci}"
     ;;
   tsan)
     clang_tree build-tsan -DSYNOPSIS_TSAN=ON
@@ -56,7 +57,7 @@ case "$mode" in
           -R 'Parallel|Thread|Threads|Determinism|JobCount|Batch|Smacof|Affinity|Render|Strobe'
     ;;
   *)
-    echo "usage: ./build.sh [test | sanitize | fuzz SECONDS | tsan]" >&2
+    echo "usage: ./build.sh [test | sanitize | fuzz SECONDS|ci | tsan]" >&2
     exit 2
     ;;
 esac

@@ -45,9 +45,11 @@ Eigen::MatrixXd bone_heat_weights(const TriangleMesh& mesh, const std::vector<He
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(static_cast<size_t>(mesh.triangle_count()) * 12);
   Eigen::VectorXd mass = Eigen::VectorXd::Zero(n);
+  std::vector<Eigen::Vector3i> used;  // the triangles with area: the ones in L
   for (const Eigen::Vector3i& t : mesh.triangles) {
     const double area2 = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
     if (!(area2 > 1e-14 * size * size)) continue;
+    used.push_back(t);
     for (int k = 0; k < 3; ++k) {
       const int i = t[k], j = t[(k + 1) % 3], o = t[(k + 2) % 3];
       const double cot = (x[i] - x[o]).dot(x[j] - x[o]) / area2;  // angle at o, opposite edge ij
@@ -87,10 +89,12 @@ Eigen::MatrixXd bone_heat_weights(const TriangleMesh& mesh, const std::vector<He
     for (int v = begin; v < end; ++v) nearest_bones(v, true);
   });
 
-  // Parts of the mesh where no vertex sees a bone get heat from the nearest bones anyway.
+  // Parts of the mesh where no vertex sees a bone get heat from the nearest bones anyway. Parts
+  // as L joins them: a triangle without area joins nothing, else a part it alone joined would
+  // get no heat and leave L's block of it singular.
   std::vector<int> part(n);
   std::iota(part.begin(), part.end(), 0);
-  for (const Eigen::Vector3i& t : mesh.triangles)
+  for (const Eigen::Vector3i& t : used)
     for (int k = 0; k < 3; ++k) part[find_root(part, t[k])] = find_root(part, t[(k + 1) % 3]);
   std::vector<bool> heated(n, false);
   for (int v = 0; v < n; ++v)
@@ -105,15 +109,20 @@ Eigen::MatrixXd bone_heat_weights(const TriangleMesh& mesh, const std::vector<He
   // A vertex in no triangle with area has an empty row: pin it to its own sources (or none).
   for (int v = 0; v < n; ++v)
     if (mass[v] == 0) a.coeffRef(v, v) += 1.0;
+  // Positive definite for a mesh of real triangles; what still fails comes from the mesh.
+  const auto unsolvable = [] {
+    return InputError("the mesh cannot be weighted: heat diffusion over its triangles has no solution "
+                      "(degenerate or far-out-of-range triangles)");
+  };
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
-  SYNOPSIS_CHECK(solver.info() == Eigen::Success);
+  if (solver.info() != Eigen::Success) throw unsolvable();
 
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, count);
   for (int v = 0; v < n; ++v)
     for (int b : sources[v])
       rhs(v, b) += (mass[v] > 0 ? mass[v] * heat[v] : 1.0) / static_cast<double>(sources[v].size());
   Eigen::MatrixXd w = solver.solve(rhs);
-  SYNOPSIS_CHECK(solver.info() == Eigen::Success);
+  if (solver.info() != Eigen::Success || !w.allFinite()) throw unsolvable();
   for (int v = 0; v < n; ++v) {
     w.row(v) = w.row(v).cwiseMax(0.0);
     const double sum = w.row(v).sum();

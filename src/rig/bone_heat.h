@@ -20,7 +20,10 @@
 //
 // The weights of each vertex sum to 1 up to the solver's precision; small negative values (from
 // obtuse triangles, whose cotangents are negative) are clamped to 0 and each vertex renormalised.
-// Triangles without area add nothing to L or M.
+// Triangles without area add nothing to L or M, nor join parts of the mesh.
+//
+// Errors: InputError when the system has no solution for the mesh (it does for any mesh of real
+// triangles; the fuzzer found meshes whose parts only a zero-area triangle joined).
 //
 // Cost: one sparse Cholesky factorisation (Eigen's SimplicialLDLT, fill-reducing ordering) and
 // one solve per bone; visibility tests on a TriangleTree (in parallel over vertices). About 0.1 s

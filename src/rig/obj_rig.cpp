@@ -91,7 +91,14 @@ ReferencePoints read_reference_points(const std::string& path) { return parse_re
 Rig bind_obj_mesh(const fs::path& obj, const Skeleton& skeleton, const ObjBindOptions& options, ObjBindReport* report) {
   const JointMap map = read_joint_map(options.joint_map.string());
   const ReferencePoints points = read_reference_points(map.points);
-  return bind_mesh(read_obj_mesh(obj), skeleton, map, points, report);
+  TriangleMesh mesh = read_obj_mesh(obj);
+  try {
+    return bind_mesh(std::move(mesh), skeleton, map, points, report);
+  } catch (const InputError& e) {  // what binding finds wrong with the mesh names the mesh
+    const std::string what = e.what();
+    if (what.rfind(map.file, 0) == 0 || what.rfind(obj.string(), 0) == 0) throw;
+    throw InputError(obj.string() + ": " + what);
+  }
 }
 
 Rig bind_mesh(TriangleMesh mesh, const Skeleton& skeleton, const JointMap& map, const ReferencePoints& points, ObjBindReport* report) {
