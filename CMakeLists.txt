@@ -132,7 +132,7 @@ target_include_directories(synopsis_scene PRIVATE ${CMAKE_BINARY_DIR}/generated)
 synopsis_stage(illustrate PUBLIC synopsis_pipeline synopsis_render synopsis_scene)
 # Layout templates named without a path ("grid-2x2") are the repository's layout/ files.
 target_compile_definitions(synopsis_illustrate PRIVATE SYNOPSIS_LAYOUT_DIR="${CMAKE_SOURCE_DIR}/layout")
-synopsis_stage(io PUBLIC synopsis_illustrate PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO)
+synopsis_stage(io PUBLIC synopsis_render PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO)
 if(TARGET io_tests)
   # The tests read what they wrote back: PNG and EXR through OpenImageIO, OBJ through tinyobjloader.
   target_link_libraries(io_tests PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO ${SYNOPSIS_TINYOBJ})

@@ -27,7 +27,7 @@
 #include <string>
 #include <vector>
 
-#include "illustrate/page.h"
+#include "render/page.h"
 #include "motion/clip.h"
 #include "render/camera.h"
 #include "rig/mesh.h"

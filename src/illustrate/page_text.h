@@ -3,7 +3,7 @@
 // template says.
 #pragma once
 
-#include "illustrate/page.h"
+#include "render/page.h"
 #include "scene/layout_file.h"
 
 namespace synopsis {

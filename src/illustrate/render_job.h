@@ -47,7 +47,7 @@
 
 #include "aspects/aspects.h"
 #include "illustrate/composition.h"
-#include "illustrate/page.h"
+#include "render/page.h"
 #include "illustrate/segmentation.h"
 #include "illustrate/strobe.h"
 #include "illustrate/style_plan.h"

@@ -52,17 +52,6 @@ void validate(const Clip& clip, const SegmentationOptions& o) {
   fraction(o.chord_fraction, "the chord fraction");
 }
 
-// Vertical extent of the rest pose (every rotation identity, the root at the origin).
-double rest_height(const Skeleton& s) {
-  Motion rest(1, s.joint_count(), 1.0);
-  for (int j = 1; j < s.joint_count(); ++j) rest.translation(0, j) = s.offsets[j];
-  const WorldPose pose = forward_kinematics(s, rest, 0);
-  double low = pose.positions[0].y(), high = low;
-  for (const Eigen::Vector3d& p : pose.positions) low = std::min(low, p.y()), high = std::max(high, p.y());
-  for (const Eigen::Vector3d& p : pose.end_sites) low = std::min(low, p.y()), high = std::max(high, p.y());
-  return high - low;
-}
-
 // The q-quantile (nearest rank below) of v.
 double quantile(std::vector<double> v, double q) {
   const auto at = v.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(v.size() - 1));

@@ -21,7 +21,7 @@
 // the length of the smoothed path so far.
 //
 // Scales. Body height H: body_height, or when that is 0 the vertical extent of the skeleton's rest
-// pose, end sites included (clip_summary.h's rest_height). Typical travelling speed V: the 75th
+// pose, end sites included (motion/kinematics.h rest_height). Typical travelling speed V: the 75th
 // percentile of the speed over the analysed frames. A percentile and not the mean: the clip may
 // stand for up to three quarters of its length (a stop, a wait before a jump) and a few fast
 // frames (a jump's flight) must not set the pace either.

@@ -10,6 +10,7 @@
 #include "motion/kinematics.h"
 #include "render/framing.h"
 #include "util/error.h"
+#include "util/srgb.h"
 
 namespace synopsis {
 
@@ -52,9 +53,6 @@ Eigen::Vector3f light_direction(const Camera& camera, const LightSpec& light) {
   return (static_cast<float>(std::cos(e)) * level + static_cast<float>(std::sin(e)) * Eigen::Vector3f::UnitY()).normalized();
 }
 
-Eigen::Vector3f linear(const Eigen::Vector3f& srgb) {
-  return {srgb_to_linear(srgb.x()), srgb_to_linear(srgb.y()), srgb_to_linear(srgb.z())};
-}
 
 }  // namespace
 
@@ -154,7 +152,7 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
       instance.rank = poses[i].rank;
     } else {
       const PropSpec& p = scene.props[i - poses.size()];
-      instance.material = {"prop", linear(p.colour), 0.7f, 0.0f, picture.outline ? 1.0f : 0.0f};
+      instance.material = {"prop", linear_from_srgb(p.colour), 0.7f, 0.0f, picture.outline ? 1.0f : 0.0f};
       instance.id = -1;
       instance.rank = 0;
     }
@@ -163,8 +161,8 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
   w.floor.enabled = scene.floor.enabled;
   w.floor.shadow_catcher = scene.image.alpha;  // on a transparent background only the shadows show
   w.floor.height = floor_y;
-  w.floor.colour = linear(scene.floor.colour.value_or(kFloorColour));
-  w.background = linear(scene.background.value_or(Eigen::Vector3f::Ones()));
+  w.floor.colour = linear_from_srgb(scene.floor.colour.value_or(kFloorColour));
+  w.background = linear_from_srgb(scene.background.value_or(Eigen::Vector3f::Ones()));
   w.key.direction = light_direction(s.camera, scene.lights.key);
   w.key.colour = Eigen::Vector3f::Constant(static_cast<float>(scene.lights.key.intensity));
   w.key.angular_radius = static_cast<float>(scene.lights.key.size / 2.0);

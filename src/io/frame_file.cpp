@@ -6,7 +6,7 @@
 
 #include "io/exr.h"
 #include "io/png.h"
-#include "io/srgb.h"
+#include "io/srgb8.h"
 #include "util/error.h"
 
 namespace synopsis {

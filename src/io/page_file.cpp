@@ -17,7 +17,7 @@
 #include "io/atomic_file.h"
 #include "io/figure.h"
 #include "io/frame_file.h"
-#include "io/srgb.h"
+#include "io/srgb8.h"
 #include "util/error.h"
 
 namespace synopsis {
@@ -34,17 +34,6 @@ std::string extension(const std::filesystem::path& path) {
 }
 
 // ---- Colour
-
-// The inverse of srgb_encode (IEC 61966-2-1).
-double srgb_decode(double encoded) {
-  const double x = std::clamp(encoded, 0.0, 1.0);
-  return x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4);
-}
-
-Eigen::Vector3f linear(const Eigen::Vector3f& srgb) {
-  return Eigen::Vector3f(static_cast<float>(srgb_decode(srgb[0])), static_cast<float>(srgb_decode(srgb[1])),
-                         static_cast<float>(srgb_decode(srgb[2])));
-}
 
 // 8-bit sRGB -> linear, for the overlay's every byte.
 const std::array<float, 256>& decode_table() {
@@ -334,7 +323,7 @@ std::string with_svg_title(const std::string& svg, const std::string& title) {
 }
 
 std::string vector_page(const Page& page, const ImageMetadata& metadata, bool pdf) {
-  const Eigen::Vector3f background = linear(page.background);
+  const Eigen::Vector3f background = linear_from_srgb(page.background);
   const std::string title = description(metadata);
   std::string bytes;
   // The panels' images live until the document is finished: cairo may read them that late.
@@ -375,7 +364,7 @@ std::string vector_page(const Page& page, const ImageMetadata& metadata, bool pd
 
 Frame compose_page(const Page& page) {
   check_page(page);
-  const Eigen::Vector3f background = linear(page.background);
+  const Eigen::Vector3f background = linear_from_srgb(page.background);
   const size_t n = pixels(page.width, page.height);
   Frame out;
   out.width = page.width;
@@ -424,7 +413,7 @@ void write_page(const std::filesystem::path& path, const Page& page, const Image
   const std::string e = extension(path);
   if (e == ".png" || e == ".exr") {
     FrameFileOptions options;
-    options.background = linear(page.background);
+    options.background = linear_from_srgb(page.background);
     options.alpha = page.alpha;
     options.metadata = metadata;
     // A picture that is its one panel, with nothing drawn over it, is written as rendered: no

@@ -1,4 +1,4 @@
-// page_file.h — a Page (illustrate/page.h) as a file: a raster picture (PNG, or EXR with the
+// page_file.h — a Page (render/page.h) as a file: a raster picture (PNG, or EXR with the
 // panels' AOVs) or a vector figure (PDF, SVG).
 //
 // The extension decides (.png, .exr, .pdf or .svg, any case); anything else is an InputError.
@@ -59,7 +59,7 @@
 
 #include <filesystem>
 
-#include "illustrate/page.h"
+#include "render/page.h"
 #include "io/image_metadata.h"
 #include "render/frame.h"
 

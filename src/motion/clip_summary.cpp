@@ -35,14 +35,7 @@ ClipSummary summarize(const Clip& clip) {
   out.duration = m.duration();
   out.reference_frame = detect_reference_frame(s, m);
 
-  // Rest pose: every rotation identity, every translation its offset.
-  Motion rest(1, s.joint_count(), m.frame_time);
-  for (int j = 0; j < s.joint_count(); ++j) rest.translation(0, j) = j == 0 ? Eigen::Vector3d::Zero() : s.offsets[j];
-  const WorldPose pose = forward_kinematics(s, rest, 0);
-  double low = pose.positions[0].y(), high = low;
-  for (const auto& p : pose.positions) low = std::min(low, p.y()), high = std::max(high, p.y());
-  for (const auto& p : pose.end_sites) low = std::min(low, p.y()), high = std::max(high, p.y());
-  out.rest_height = high - low;
+  out.rest_height = rest_height(s);
   out.units = guess_units(out.rest_height);
 
   const int first = out.reference_frame ? *out.reference_frame + 1 : 0;

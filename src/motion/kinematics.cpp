@@ -1,5 +1,7 @@
 #include "motion/kinematics.h"
 
+#include <algorithm>
+
 
 #include "util/error.h"
 #include "util/parallel.h"
@@ -48,6 +50,20 @@ std::vector<Eigen::Vector3d> joint_positions(const Skeleton& skeleton, const Mot
     }
   });
   return out;
+}
+
+WorldPose rest_pose(const Skeleton& skeleton) {
+  Motion rest(1, skeleton.joint_count(), 1.0);
+  for (int j = 0; j < skeleton.joint_count(); ++j) rest.translation(0, j) = skeleton.offsets[j];
+  return forward_kinematics(skeleton, rest, 0);
+}
+
+double rest_height(const Skeleton& skeleton) {
+  const WorldPose pose = rest_pose(skeleton);
+  double low = pose.positions[0].y(), high = low;
+  for (const Eigen::Vector3d& p : pose.positions) low = std::min(low, p.y()), high = std::max(high, p.y());
+  for (const Eigen::Vector3d& p : pose.end_sites) low = std::min(low, p.y()), high = std::max(high, p.y());
+  return high - low;
 }
 
 }  // namespace synopsis

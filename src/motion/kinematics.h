@@ -26,4 +26,10 @@ WorldPose forward_kinematics(const Skeleton& skeleton, const Motion& motion, int
 // World positions of every joint for every frame, [frame * joint_count + joint]. Parallel over frames.
 std::vector<Eigen::Vector3d> joint_positions(const Skeleton& skeleton, const Motion& motion);
 
+// The rest pose: what a Motion holds for a joint without channels, every local rotation identity
+// and every translation the joint's offset (the root at offsets[0]).
+WorldPose rest_pose(const Skeleton& skeleton);
+// The rest pose's vertical (y) extent over joints and end sites: a Y-up skeleton's standing height.
+double rest_height(const Skeleton& skeleton);
+
 }  // namespace synopsis

@@ -28,9 +28,7 @@ constexpr double kMinRatio = 8.0;
 constexpr int kWindow = 240;
 
 double rest_pose_size(const Skeleton& skeleton) {
-  Motion rest(1, skeleton.joint_count(), 1.0);
-  for (int j = 0; j < skeleton.joint_count(); ++j) rest.translation(0, j) = skeleton.offsets[j];
-  const WorldPose pose = forward_kinematics(skeleton, rest, 0);
+  const WorldPose pose = rest_pose(skeleton);
   Eigen::AlignedBox3d box;
   for (const Eigen::Vector3d& p : pose.positions) box.extend(p);
   for (const Eigen::Vector3d& p : pose.end_sites) box.extend(p);

@@ -112,12 +112,6 @@ Rig make_rig(TriangleMesh bind_mesh, std::vector<VertexInfluences> influences, c
   return rig;
 }
 
-WorldPose rest_pose(const Skeleton& skeleton) {
-  Motion rest(1, skeleton.joint_count(), 1.0);
-  for (int j = 0; j < skeleton.joint_count(); ++j) rest.translation(0, j) = skeleton.offsets[j];
-  return forward_kinematics(skeleton, rest, 0);
-}
-
 VertexInfluences strongest_influences(std::vector<std::pair<int, double>> weights) {
   std::sort(weights.begin(), weights.end(), [](const auto& a, const auto& b) {
     return a.second != b.second ? a.second > b.second : a.first < b.first;

@@ -21,9 +21,6 @@
 // the deformed surface; a vertex whose triangles all have zero area in the pose keeps its bind
 // normal turned by its blended rotation.
 //
-// Rest pose: rest_pose(skeleton) is what a Motion holds for a joint without channels: every local
-// rotation identity, every translation the joint's offset (the root at offsets[0]).
-//
 // Determinism and cost: each vertex is computed on its own from fixed inputs, in parallel over
 // vertices (parallel_for), so the output does not depend on the thread count. Cost O(vertices x
 // influences + triangles) per pose: about 1 ms for 30k triangles on one core. pose_frames poses
@@ -83,8 +80,6 @@ struct Rig {
 // A rig from a bind mesh (positions and triangles; its normals are recomputed) with influences and
 // the pose it was bound in.
 Rig make_rig(TriangleMesh bind_mesh, std::vector<VertexInfluences> influences, const WorldPose& bind_pose);
-
-WorldPose rest_pose(const Skeleton& skeleton);
 
 // The kMaxInfluences largest of (joint, weight) pairs (weights >= 0, a positive sum, each joint
 // once), renormalised to sum 1; equal weights keep the lower joint first.

@@ -6,13 +6,9 @@
 
 #include "util/text_scanner.h"
 #include "util/error.h"
+#include "util/srgb.h"
 
 namespace synopsis {
-
-float srgb_to_linear(float srgb) {
-  const double s = std::clamp(static_cast<double>(srgb), 0.0, 1.0);
-  return static_cast<float>(s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4));
-}
 
 MaterialLibrary::MaterialLibrary(std::vector<MaterialBlock> blocks) : blocks_(std::move(blocks)) {
   SYNOPSIS_CHECK(!blocks_.empty() && blocks_.front().first_rank == 1);
@@ -63,7 +59,7 @@ Eigen::Vector3f colour(TextScanner& in) {
   } else {
     for (int c = 0; c < 3; ++c) srgb[c] = static_cast<float>(number_in(in, "a colour component", 0.0, 1.0));
   }
-  return {srgb_to_linear(srgb[0]), srgb_to_linear(srgb[1]), srgb_to_linear(srgb[2])};
+  return linear_from_srgb(srgb);
 }
 
 // "3", "2-5" or "4-".

@@ -56,7 +56,5 @@ MaterialLibrary parse_material_file(const std::string& file, const std::string& 
 // The built-in look, equal to materials/default.txt.
 const MaterialLibrary& default_materials();
 
-// sRGB [0, 1] -> linear, the exact IEC 61966-2-1 curve.
-float srgb_to_linear(float srgb);
 
 }  // namespace synopsis

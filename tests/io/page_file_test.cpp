@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "io/exr.h"
-#include "io/srgb.h"
+#include "io/srgb8.h"
 #include "test_paths.h"
 #include "util/error.h"
 

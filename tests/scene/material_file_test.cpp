@@ -58,7 +58,6 @@ TEST(MaterialFile, ColoursAreReadAsSrgbAndStoredLinear) {
   EXPECT_NEAR(m.look(1).colour.y(), 0.2158605f, 1e-6);  // sRGB 128/255
   EXPECT_FLOAT_EQ(m.look(1).colour.z(), 0.0f);
   EXPECT_NEAR(m.look(2).colour.x(), 0.2140411f, 1e-6);  // sRGB 0.5
-  EXPECT_FLOAT_EQ(srgb_to_linear(0.04045f), 0.04045f / 12.92f);
 }
 
 TEST(MaterialFile, ABoundedLastBlockCoversTheRanksAfterIt) {

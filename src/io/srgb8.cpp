@@ -1,4 +1,4 @@
-#include "io/srgb.h"
+#include "io/srgb8.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,11 +6,6 @@
 #include "util/error.h"
 
 namespace synopsis {
-
-double srgb_encode(double linear) {
-  const double x = std::clamp(std::isnan(linear) ? 0.0 : linear, 0.0, 1.0);
-  return x <= 0.0031308 ? 12.92 * x : 1.055 * std::pow(x, 1.0 / 2.4) - 0.055;
-}
 
 namespace {
 std::uint8_t byte(double unit) { return static_cast<std::uint8_t>(std::lround(std::clamp(unit, 0.0, 1.0) * 255.0)); }

@@ -1,7 +1,8 @@
 // page.h — the finished picture of any style, as data: rendered panels placed on a page, and
 // the 2-D marks drawn over them (panel borders, captions, a title, trajectories, arrows, segment
 // markers). The illustrate stage decides what goes where; io/page_file.h turns a Page into pixels
-// (PNG, EXR with the panels' AOVs) or into a vector figure (PDF, SVG).
+// (PNG, EXR with the panels' AOVs) or into a vector figure (PDF, SVG). It lives here, beside the
+// Frame its panels hold, so that io needs the renderer's types and nothing of illustrate.
 //
 // Coordinates are page pixels: x from the left edge, y down from the top edge, (0, 0) the top-left
 // corner of the top-left pixel. Colours are sRGB in [0, 1] (as a user writes them), except the

@@ -1,4 +1,4 @@
-#include "io/srgb.h"
+#include "io/srgb8.h"
 
 #include <gtest/gtest.h>
 
@@ -8,18 +8,7 @@
 namespace synopsis {
 namespace {
 
-TEST(Srgb, TheCurveHasItsKnownValues) {
-  EXPECT_DOUBLE_EQ(srgb_encode(0.0), 0.0);
-  EXPECT_DOUBLE_EQ(srgb_encode(1.0), 1.0);
-  EXPECT_NEAR(srgb_encode(0.0031308), 0.0404500, 1e-6);  // the two pieces meet
-  EXPECT_NEAR(srgb_encode(0.18), 0.4613561, 1e-6);       // mid grey
-  EXPECT_NEAR(srgb_encode(0.5), 0.7353570, 1e-6);
-  EXPECT_DOUBLE_EQ(srgb_encode(-1.0), 0.0);
-  EXPECT_DOUBLE_EQ(srgb_encode(7.0), 1.0);
-  EXPECT_DOUBLE_EQ(srgb_encode(std::nan("")), 0.0);
-}
-
-TEST(Srgb, AlphaIsUnpremultipliedAndKept) {
+TEST(Srgb8, AlphaIsUnpremultipliedAndKept) {
   // 50% coverage of linear 0.18 grey, premultiplied: 0.09.
   const std::vector<float> rgba = {0.09f, 0.09f, 0.09f, 0.5f, 1.0f, 0.0f, 0.0f, 1.0f, 0.3f, 0.2f, 0.1f, 0.0f};
   const std::vector<std::uint8_t> out = srgb8_from_linear(rgba, true);
@@ -30,7 +19,7 @@ TEST(Srgb, AlphaIsUnpremultipliedAndKept) {
   EXPECT_EQ((std::vector<std::uint8_t>(out.begin() + 8, out.end())), (std::vector<std::uint8_t>{0, 0, 0, 0}));
 }
 
-TEST(Srgb, WithoutAlphaTheColourIsTakenAsIs) {
+TEST(Srgb8, WithoutAlphaTheColourIsTakenAsIs) {
   const std::vector<float> rgba = {0.18f, 0.5f, 1.0f, 0.25f};
   EXPECT_EQ(srgb8_from_linear(rgba, false), (std::vector<std::uint8_t>{118, 188, 255}));
 }
