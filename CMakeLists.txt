@@ -137,6 +137,12 @@ if(TARGET io_tests)
   # The tests read what they wrote back: PNG and EXR through OpenImageIO, OBJ through tinyobjloader.
   target_link_libraries(io_tests PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO ${SYNOPSIS_TINYOBJ})
 endif()
+# Figures about a clip and its selection (heatmaps, plots, pose sheets, contact sheets), drawn by
+# cairo and written through io.
+synopsis_stage(figures PUBLIC synopsis_io Eigen3::Eigen PRIVATE PkgConfig::CAIRO)
+if(TARGET figures_tests)
+  target_link_libraries(figures_tests PRIVATE OpenImageIO::OpenImageIO)
+endif()
 if(TARGET illustrate_tests)
   target_link_libraries(illustrate_tests PRIVATE synopsis_io OpenImageIO::OpenImageIO)  # golden images
 endif()
@@ -145,13 +151,13 @@ endif()
 file(GLOB SYNOPSIS_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(synopsis ${SYNOPSIS_CLI_SOURCES} ${SYNOPSIS_SANITIZER_SOURCES})
 target_compile_options(synopsis PRIVATE ${SYNOPSIS_WARNINGS})
-target_link_libraries(synopsis PRIVATE synopsis_pipeline synopsis_illustrate synopsis_io CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(synopsis PRIVATE synopsis_pipeline synopsis_illustrate synopsis_figures CLI11::CLI11 nlohmann_json::nlohmann_json)
 if(SYNOPSIS_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/tests/cli)
   file(GLOB cli_tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/cli/*_test.cpp)
   if(cli_tests)
     add_executable(cli_tests ${cli_tests} ${SYNOPSIS_SANITIZER_SOURCES})
     target_include_directories(cli_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
-    target_link_libraries(cli_tests PRIVATE synopsis_pipeline synopsis_io GTest::gtest_main nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
+    target_link_libraries(cli_tests PRIVATE synopsis_pipeline synopsis_figures GTest::gtest_main nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO)
     target_compile_definitions(cli_tests PRIVATE SYNOPSIS_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
       SYNOPSIS_BINARY="$<TARGET_FILE:synopsis>")
     add_dependencies(cli_tests synopsis)

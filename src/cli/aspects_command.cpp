@@ -8,7 +8,7 @@
 #include "cli/clip_options.h"
 #include "cli/commands.h"
 #include "io/atomic_file.h"
-#include "io/heatmap.h"
+#include "figures/heatmap.h"
 #include "io/npy.h"
 
 namespace synopsis::cli {

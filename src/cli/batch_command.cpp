@@ -52,7 +52,7 @@
 #include "cli/clip_options.h"
 #include "cli/commands.h"
 #include "illustrate/style_plan.h"
-#include "io/contact_sheet.h"
+#include "figures/contact_sheet.h"
 #include "util/error.h"
 #include "util/parallel.h"
 #include "util/progress.h"

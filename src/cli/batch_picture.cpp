@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "illustrate/render_job.h"
-#include "io/contact_sheet.h"
+#include "figures/contact_sheet.h"
 #include "io/page_file.h"
 #include "motion/clip.h"
 #include "util/error.h"

@@ -5,8 +5,8 @@
 #include <cctype>
 #include <filesystem>
 
-#include "io/selection_plot.h"
-#include "io/stick_figures.h"
+#include "figures/selection_plot.h"
+#include "figures/stick_figures.h"
 #include "motion/kinematics.h"
 
 namespace synopsis::cli {

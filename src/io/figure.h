@@ -1,6 +1,7 @@
-// figure.h — the drawing pieces the io figures share (heatmaps, selection plots, pose sheets).
+// figure.h — the cairo drawing pieces shared by the page files' marks and texts (page_file.h)
+// and by the figures stage (heatmaps, selection plots, pose sheets, contact sheets).
 //
-// Internal to the io stage: cairo handles that clean up after themselves, the font and ink, text
+// Not part of the public surface: cairo handles that clean up after themselves, the font and ink, text
 // placed by its ink box, crisp 1-pixel lines and frames, and tick steps. One definition each, so
 // every figure of synopsis sets its text and lines the same way.
 #pragma once

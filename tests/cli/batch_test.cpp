@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "io/contact_sheet.h"
+#include "figures/contact_sheet.h"
 #include "cli/run_binary.h"
 #include "test_paths.h"
 

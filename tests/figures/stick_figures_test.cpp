@@ -1,6 +1,5 @@
-#include "io/stick_figures.h"
+#include "figures/stick_figures.h"
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "figures/figure_png.h"
 #include "test_paths.h"
 #include "util/error.h"
 
@@ -20,36 +20,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Grey {
-  int r, g, b;
-};
-
-struct Png {
-  int width = 0, height = 0, channels = 0;
-  std::string description;
-  std::vector<unsigned char> pixels;
-  Grey at(int x, int y) const {
-    const unsigned char* p = &pixels[(static_cast<size_t>(y) * width + x) * channels];
-    return {p[0], p[1], p[2]};
-  }
-};
-
-Png read_png(const fs::path& path) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  const OIIO::ImageSpec& spec = in->spec();
-  Png png{spec.width, spec.height, spec.nchannels, spec.get_string_attribute("ImageDescription"), {}};
-  png.pixels.resize(static_cast<size_t>(png.width) * png.height * png.channels);
-  EXPECT_TRUE(in->read_image(0, 0, 0, png.channels, OIIO::TypeDesc::UINT8, png.pixels.data()));
-  return png;
-}
-
+using Png = testing::FigurePng;
+using testing::read_figure_png;
 using testing::slurp;
 
-bool is(Grey c, int r, int g, int b, int tolerance = 2) {
+bool is(Rgb8 c, int r, int g, int b, int tolerance = 2) {
   return std::abs(c.r - r) <= tolerance && std::abs(c.g - g) <= tolerance && std::abs(c.b - b) <= tolerance;
 }
-bool white(Grey c) { return is(c, 255, 255, 255, 0); }
+bool white(Rgb8 c) { return is(c, 255, 255, 255, 0); }
 constexpr int kInk = 31;  // 0.12 of 255
 
 // The layout of stick_figures.h for a sheet of one row: cell c's centre column and ground row.
@@ -73,7 +51,7 @@ PoseSheet two_joint_sheet() {
 TEST(StickFigures, TwoJointPoseIsADarkSegmentOnWhite) {
   const fs::path path = testing::scratch_dir("sticks_segment") / "sheet.png";
   write_pose_sheet_png(path, two_joint_sheet());
-  const Png png = read_png(path);
+  const Png png = read_figure_png(path);
   ASSERT_EQ(png.width, kPoseCellWidth);
   ASSERT_EQ(png.height, kPoseSheetTitleHeight + kPoseCellHeight + kPoseLabelHeight);
   EXPECT_EQ(png.description, "two");
@@ -98,7 +76,7 @@ TEST(StickFigures, SidesHaveTheirColours) {
   sheet.poses = {{{{0, 0, 0}, {-0.5, 1, 0}, {0.5, 1, 0}}, "v", 1}};
   const fs::path path = testing::scratch_dir("sticks_sides") / "sheet.png";
   write_pose_sheet_png(path, sheet);
-  const Png png = read_png(path);
+  const Png png = read_figure_png(path);
   const double scale = kPoseCellWidth - 2.0 * kPoseCellMargin;  // pixels per unit
   const int x = centre_x(0), dx = static_cast<int>(scale / 4), y = kGroundY - static_cast<int>(scale / 2);
   EXPECT_TRUE(is(png.at(x - dx, y), 31, 119, 180));  // midpoint of the left bone: blue
@@ -111,7 +89,7 @@ TEST(StickFigures, CellsShareOneScaleAndGroundLine) {
   sheet.poses = {upright(5.0, 2.0), upright(-3.0, 1.0)};  // world x does not matter in a cell
   const fs::path path = testing::scratch_dir("sticks_scale") / "sheet.png";
   write_pose_sheet_png(path, sheet);
-  const Png png = read_png(path);
+  const Png png = read_figure_png(path);
   ASSERT_EQ(png.width, 2 * kPoseCellWidth);
   const int half = kGroundY - kFigureHeight / 2;  // the short pose is half as tall
   EXPECT_TRUE(is(png.at(centre_x(0), kGroundY - kFigureHeight + 3), kInk, kInk, kInk));
@@ -126,7 +104,7 @@ TEST(StickFigures, StrobeShowsTruePositionsFadingWithRank) {
   sheet.strobe = true;
   const fs::path path = testing::scratch_dir("sticks_strobe") / "sheet.png";
   write_pose_sheet_png(path, sheet);
-  const Png png = read_png(path);
+  const Png png = read_figure_png(path);
   const int row = kPoseCellHeight + kPoseLabelHeight;
   ASSERT_EQ(png.height, kPoseSheetTitleHeight + 2 * row);
   // The poses are 1 unit apart: at the cells' scale (the strobe row is wide enough), centred.
@@ -153,7 +131,7 @@ TEST(StickFigures, RerenderingGivesTheSameBytes) {
   write_pose_sheet_png(dir / "1.png", sheet);
   write_pose_sheet_png(dir / "2.png", sheet);
   EXPECT_EQ(slurp(dir / "1.png"), slurp(dir / "2.png"));
-  EXPECT_EQ(read_png(dir / "1.png").width, 3 * kPoseCellWidth);
+  EXPECT_EQ(read_figure_png(dir / "1.png").width, 3 * kPoseCellWidth);
 }
 
 TEST(StickFigures, BadInputsFailChecks) {

@@ -1,7 +1,7 @@
 // The contact sheet: its grid for N entries, each picture in its own cell (solid-colour inputs
 // make the cell's pixels say whose picture landed there), error cells, and the same bytes on
 // every drawing. Also the metadata read-back the batch relies on.
-#include "io/contact_sheet.h"
+#include "figures/contact_sheet.h"
 
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>

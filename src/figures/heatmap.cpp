@@ -1,4 +1,4 @@
-#include "io/heatmap.h"
+#include "figures/heatmap.h"
 
 #include <cairo.h>
 
@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "io/figure.h"
-#include "io/colormap.h"
+#include "figures/colormap.h"
 #include "io/png.h"
 #include "util/error.h"
 

@@ -1,4 +1,4 @@
-#include "io/colormap.h"
+#include "figures/colormap.h"
 
 #include <gtest/gtest.h>
 

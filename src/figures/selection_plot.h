@@ -36,8 +36,8 @@
 #include <string>
 #include <vector>
 
-#include "io/colormap.h"
-#include "io/heatmap.h"
+#include "figures/colormap.h"
+#include "figures/heatmap.h"
 
 namespace synopsis {
 

@@ -1,6 +1,5 @@
-#include "io/selection_plot.h"
+#include "figures/selection_plot.h"
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "figures/figure_png.h"
 #include "test_paths.h"
 #include "util/error.h"
 
@@ -21,27 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Png {
-  int width = 0, height = 0, channels = 0;
-  std::string description;
-  std::vector<unsigned char> pixels;
-  Rgb8 at(double x, double y) const {
-    const unsigned char* p =
-        &pixels[(static_cast<size_t>(std::floor(y)) * width + static_cast<size_t>(std::floor(x))) * channels];
-    return {p[0], p[1], p[2]};
-  }
-};
-
-Png read_png(const fs::path& path) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  const OIIO::ImageSpec& spec = in->spec();
-  Png png{spec.width, spec.height, spec.nchannels, spec.get_string_attribute("ImageDescription"), {}};
-  png.pixels.resize(static_cast<size_t>(png.width) * png.height * png.channels);
-  EXPECT_TRUE(in->read_image(0, 0, 0, png.channels, OIIO::TypeDesc::UINT8, png.pixels.data()));
-  return png;
-}
-
+using Png = testing::FigurePng;
+using testing::read_figure_png;
 using testing::slurp;
 
 bool near(Rgb8 a, Rgb8 b, int tolerance = 1) {
@@ -89,7 +70,7 @@ int column_count(const Png& png, int row, double x, Rgb8 colour) {
 TEST(SelectionPlot, SizeAndDescription) {
   const fs::path path = testing::scratch_dir("selection_plot_size") / "plot.png";
   write_selection_plot_png(path, one_row_plot());
-  const Png png = read_png(path);
+  const Png png = read_figure_png(path);
   EXPECT_EQ(png.width, kSelectionPlotWidth);
   EXPECT_EQ(png.height, kSelectionPlotHeaderHeight + kSelectionRowHeight + kSelectionTimeCaptionHeight);
   EXPECT_EQ(png.description, "bump");
@@ -101,7 +82,7 @@ TEST(SelectionPlot, PicksAreRedDotsOnTheCurveWithTheirRank) {
   plot.rows[1].picks = {20};
   const fs::path path = testing::scratch_dir("selection_plot_picks") / "plot.png";
   write_selection_plot_png(path, plot);
-  const Png png = read_png(path);
+  const Png png = read_figure_png(path);
   ASSERT_EQ(png.height, kSelectionPlotHeaderHeight + 2 * kSelectionRowHeight + kSelectionTimeCaptionHeight);
   const double r_max = plot.rows[0].r[50];
   for (int row = 0; row < 2; ++row)
@@ -127,7 +108,7 @@ TEST(SelectionPlot, KeyMomentsAreCyanBarsInEveryRow) {
   plot.key_moments = {{30.0, 2.0}, {80.0, 0.0}};  // a zero tolerance still shows
   const fs::path path = testing::scratch_dir("selection_plot_moments") / "plot.png";
   write_selection_plot_png(path, plot);
-  const Png png = read_png(path);
+  const Png png = read_figure_png(path);
   const Rgb8 cyan = key_moment_on_white();
   for (int row = 0; row < 2; ++row) {
     // Bar columns are cyan top to bottom but where the r line crosses them (a few pixels).
@@ -157,7 +138,7 @@ TEST(SelectionPlot, CurvePanelShowsCurvePicksAndSmoothedCurve) {
   plot.curve = panel;
   const fs::path path = testing::scratch_dir("selection_plot_curve") / "plot.png";
   write_selection_plot_png(path, plot);
-  const Png png = read_png(path);
+  const Png png = read_figure_png(path);
   const int py0 = kSelectionPlotHeaderHeight + kSelectionRowHeight + kSelectionTimeCaptionHeight;
   ASSERT_EQ(png.height, py0 + kCurvePanelHeight);
 

@@ -1,4 +1,4 @@
-#include "io/stick_figures.h"
+#include "figures/stick_figures.h"
 
 #include <cairo.h>
 

@@ -1,4 +1,4 @@
-#include "io/contact_sheet.h"
+#include "figures/contact_sheet.h"
 
 #include <OpenImageIO/imageio.h>
 #include <cairo.h>

@@ -1,4 +1,4 @@
-#include "io/selection_plot.h"
+#include "figures/selection_plot.h"
 
 #include <cairo.h>
 

@@ -1,6 +1,5 @@
-#include "io/heatmap.h"
+#include "figures/heatmap.h"
 
-#include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
 #include <array>
@@ -12,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "io/colormap.h"
+#include "figures/colormap.h"
+#include "figures/figure_png.h"
 #include "test_paths.h"
 #include "util/error.h"
 
@@ -21,27 +21,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Png {
-  int width = 0, height = 0, channels = 0;
-  std::string software;
-  std::vector<unsigned char> pixels;
-  Rgb8 at(int x, int y) const {
-    const unsigned char* p = &pixels[(static_cast<size_t>(y) * width + x) * channels];
-    return {p[0], p[1], p[2]};
-  }
-};
-
-Png read_png(const fs::path& path) {
-  auto in = OIIO::ImageInput::open(path.string());
-  if (!in) throw std::runtime_error("cannot read " + path.string());
-  const OIIO::ImageSpec& spec = in->spec();
-  Png png{spec.width, spec.height, spec.nchannels, spec.get_string_attribute("Software"), {}};
-  EXPECT_EQ(spec.format, OIIO::TypeDesc::UINT8);
-  png.pixels.resize(static_cast<size_t>(png.width) * png.height * png.channels);
-  EXPECT_TRUE(in->read_image(0, 0, 0, png.channels, OIIO::TypeDesc::UINT8, png.pixels.data()));
-  return png;
-}
-
+using Png = testing::FigurePng;
+using testing::read_figure_png;
 using testing::slurp;
 
 // 42 samples, 10 pixels each: background 1, zero diagonal, one hot block (rows 30-39, columns 2-11
@@ -63,7 +44,7 @@ TEST(Heatmap, HotBlockIsHotAndDiagonalIsCold) {
   const fs::path path = testing::scratch_dir("heatmap_hot") / "positions.png";
   const Eigen::MatrixXf m = hot_block_matrix();
   write_heatmap_png(path, {m, "positions"}, {1.0 / 30, 1, 4});
-  const Png png = read_png(path);
+  const Png png = read_figure_png(path);
   ASSERT_EQ(png.width, kHeatmapWidth);
   ASSERT_EQ(png.height, kHeatmapHeight);
   ASSERT_EQ(png.channels, 3);
@@ -86,7 +67,7 @@ TEST(Heatmap, LargeMatricesAreBoxAveraged) {
     for (int i = 0; i < n; ++i) m(i, j) = static_cast<float>((i + j) % 2);
   const fs::path path = testing::scratch_dir("heatmap_box") / "checker.png";
   write_heatmap_png(path, {m, "checker"}, {});
-  const Png png = read_png(path);
+  const Png png = read_figure_png(path);
   int wrong = 0;
   for (int y = 0; y < kHeatmapPlotSize; ++y)
     for (int x = 0; x < kHeatmapPlotSize; ++x) wrong += png.at(kHeatmapPlotLeft + x, kHeatmapPlotTop + y) != turbo(0.5);
@@ -99,7 +80,7 @@ TEST(Heatmap, GridPlacesFourPanelsInReadingOrder) {
   const std::array<HeatmapPanel, 4> panels{{{hot, "positions"}, {flat, "angles"}, {flat, "velocities"}, {hot, "angular speeds"}}};
   const fs::path path = testing::scratch_dir("heatmap_grid") / "grid.png";
   write_heatmap_grid_png(path, panels, {1.0 / 30, 1, 4}, "walk");
-  const Png png = read_png(path);
+  const Png png = read_figure_png(path);
   ASSERT_EQ(png.width, 2 * kHeatmapWidth);
   ASSERT_EQ(png.height, kHeatmapGridTitleHeight + 2 * kHeatmapHeight);
   const int top = kHeatmapGridTitleHeight;
