@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "aspects/loess.h"
+#include "motion/loess.h"
 #include "motion/kinematics.h"
 #include "motion/reference_frame.h"
 #include "util/error.h"

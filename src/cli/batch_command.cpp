@@ -4,7 +4,7 @@
 // synopses).
 //
 // Clips, output names and shards: batch_library.h. A clip's picture, its metadata and when it is
-// up to date: batch_picture.h. Manifest: batch_manifest.h. Sheet: io/contact_sheet.h.
+// up to date: batch_picture.h. Manifest: batch_manifest.h. Sheet: figures/contact_sheet.h.
 //
 // Resuming. A clip whose picture is up to date (batch_picture.h: newer than the clip, same
 // settings fingerprint) is not rendered again; its manifest entry is read back from the picture's

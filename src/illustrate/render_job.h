@@ -48,7 +48,7 @@
 #include "aspects/aspects.h"
 #include "illustrate/composition.h"
 #include "render/page.h"
-#include "illustrate/segmentation.h"
+#include "motion/segmentation.h"
 #include "illustrate/strobe.h"
 #include "illustrate/style_plan.h"
 #include "motion/clip.h"

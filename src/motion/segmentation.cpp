@@ -1,4 +1,4 @@
-#include "illustrate/segmentation.h"
+#include "motion/segmentation.h"
 
 #include <Eigen/Core>
 #include <algorithm>
@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "aspects/loess.h"
+#include "motion/loess.h"
 #include "motion/kinematics.h"
 #include "motion/reference_frame.h"
 #include "util/error.h"

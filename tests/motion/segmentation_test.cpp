@@ -1,4 +1,4 @@
-#include "illustrate/segmentation.h"
+#include "motion/segmentation.h"
 
 #include <gtest/gtest.h>
 

@@ -15,7 +15,7 @@
 // axis being +Y as in every clip synopsis reads. A detected leading reference pose
 // (reference_frame.h) is not motion and is left out of the analysis unless keep_reference_frame;
 // it still belongs to the first segment. The path is smoothed with a degree-1 loess
-// (aspects/loess.h) whose window spans smoothing_seconds, which removes the sway of the gait (the
+// (motion/loess.h) whose window spans smoothing_seconds, which removes the sway of the gait (the
 // hips swing sideways once a stride, forwards and back once a step) and keeps the route. The
 // speed is the length of the central-difference velocity of the smoothed path; the arc length is
 // the length of the smoothed path so far.

@@ -1,4 +1,4 @@
-#include "aspects/loess.h"
+#include "motion/loess.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
