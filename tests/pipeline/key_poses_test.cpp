@@ -23,7 +23,7 @@ KeyPoseOptions poses(int k, KeyPoseMethod method = KeyPoseMethod::kRmds) {
   return o;
 }
 
-TEST(KeyPoses, MethodNamesRoundTrip) {
+TEST(FindKeyPoses, MethodNamesRoundTrip) {
   for (KeyPoseMethod m : all_key_pose_methods()) EXPECT_EQ(parse_key_pose_method(key_pose_method_name(m)), m);
   EXPECT_EQ(all_key_pose_methods().size(), 8u);
   try {
@@ -34,7 +34,7 @@ TEST(KeyPoses, MethodNamesRoundTrip) {
   }
 }
 
-TEST(KeyPoses, EveryMethodGivesKDistinctFileFramesOfMotion) {
+TEST(FindKeyPoses, EveryMethodGivesKDistinctFileFramesOfMotion) {
   for (KeyPoseMethod m : all_key_pose_methods()) {
     const KeyPoseResult r = find_key_poses(walk(), poses(6, m));
     ASSERT_EQ(r.poses.size(), 6u) << key_pose_method_name(m);
@@ -52,14 +52,14 @@ TEST(KeyPoses, EveryMethodGivesKDistinctFileFramesOfMotion) {
   }
 }
 
-TEST(KeyPoses, TheRankingIsAHierarchy) {
+TEST(FindKeyPoses, TheRankingIsAHierarchy) {
   KeyPoseOptions seven = poses(7), three = poses(3);
   seven.gamma_seconds = three.gamma_seconds = 0.4;  // fixed windows: rankings nest across runs
   const KeyPoseResult a = find_key_poses(walk(), seven), b = find_key_poses(walk(), three);
   for (int i = 0; i < 3; ++i) EXPECT_EQ(a.poses[i].frame, b.poses[i].frame) << i;
 }
 
-TEST(KeyPoses, PriorsComeFirstSnappedToAnalysisFrames) {
+TEST(FindKeyPoses, PriorsComeFirstSnappedToAnalysisFrames) {
   KeyPoseOptions o = poses(4);
   o.prior_frames = {100, 202};
   const KeyPoseResult r = find_key_poses(walk(), o);
@@ -68,7 +68,7 @@ TEST(KeyPoses, PriorsComeFirstSnappedToAnalysisFrames) {
   EXPECT_EQ(r.poses[1].frame, 201);
 }
 
-TEST(KeyPoses, SameInputSameAnswer) {
+TEST(FindKeyPoses, SameInputSameAnswer) {
   const KeyPoseResult a = find_key_poses(walk(), poses(5)), b = find_key_poses(walk(), poses(5));
   for (size_t i = 0; i < a.poses.size(); ++i) {
     EXPECT_EQ(a.poses[i].frame, b.poses[i].frame);
@@ -76,7 +76,7 @@ TEST(KeyPoses, SameInputSameAnswer) {
   }
 }
 
-TEST(KeyPoses, RequestsThatCannotBeMetAreInputErrors) {
+TEST(FindKeyPoses, RequestsThatCannotBeMetAreInputErrors) {
   EXPECT_THROW(find_key_poses(walk(), poses(1000)), InputError);
   KeyPoseOptions prior = poses(3);
   prior.prior_frames = {344};
@@ -101,7 +101,7 @@ std::string refusal(const KeyPoseOptions& o) {
 }
 
 // Every setting × method a method would not use is refused; every one it uses is honoured.
-TEST(KeyPoses, SettingsAMethodDoesNotUseAreRefused) {
+TEST(FindKeyPoses, SettingsAMethodDoesNotUseAreRefused) {
   for (const KeyPoseMethod m : all_key_pose_methods()) {
     const std::string name = key_pose_method_name(m);
     SCOPED_TRACE(name);

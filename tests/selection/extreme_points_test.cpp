@@ -57,7 +57,7 @@ SelectionOptions poses(int k) {
   return o;
 }
 
-TEST(KeyPoses, ThreeBumpsArePickedFirstLargestFirst) {
+TEST(ExtremePoints, ThreeBumpsArePickedFirstLargestFirst) {
   const Ranking r = select_key_poses(three_bumps(), poses(3));
   EXPECT_EQ(indices(r), (std::vector<int>{150, 240, 60}));
   for (int i = 0; i < 3; ++i) EXPECT_EQ(r.poses[i].rank, i + 1);
@@ -68,7 +68,7 @@ TEST(KeyPoses, ThreeBumpsArePickedFirstLargestFirst) {
 
 // Eq. 6 and 7 by hand on C = (0, 0, 1, 0, 0), delta = 1 (window |p - i| <= 3). Past the ends the
 // curve is reflected through the end frame: C(-k) = -C(k) here, so C(-2) = -1.
-TEST(KeyPoses, SmoothCurveAndResidualByHand) {
+TEST(ExtremePoints, SmoothCurveAndResidualByHand) {
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(5, 1);
   c(2, 0) = 1.0;
   SelectionOptions o = poses(2);
@@ -91,7 +91,7 @@ TEST(KeyPoses, SmoothCurveAndResidualByHand) {
 }
 
 // The residual against a direct transcription of Eq. 6 and 7 with the reflected ends.
-TEST(KeyPoses, InitialResidualMatchesEquation6) {
+TEST(ExtremePoints, InitialResidualMatchesEquation6) {
   const int n = 200;
   const double delta = 7.3;
   const Eigen::MatrixXd c = wiggly(n);
@@ -119,7 +119,7 @@ TEST(KeyPoses, InitialResidualMatchesEquation6) {
 // A clip that starts and ends in steady motion has nothing at its ends. The price of continuing
 // the curve by reflection: a clip that starts at an extreme (C = a k^2 from its vertex) gets r = 0
 // there, while the same extreme inside has its full 0.5 a delta^2.
-TEST(KeyPoses, TheEndsContinueTheMotion) {
+TEST(ExtremePoints, TheEndsContinueTheMotion) {
   Eigen::MatrixXd line(100, 2);
   for (int i = 0; i < 100; ++i) line.row(i) << 0.3 * i, -0.1 * i;
   SelectionOptions o = poses(1);
@@ -137,14 +137,14 @@ TEST(KeyPoses, TheEndsContinueTheMotion) {
 }
 
 // A wave cut mid-motion at both ends: the picks are its crests and troughs, not its end frames.
-TEST(KeyPoses, AWaveCutMidMotionIsPickedAtItsExtremes) {
+TEST(ExtremePoints, AWaveCutMidMotionIsPickedAtItsExtremes) {
   Eigen::MatrixXd wave(300, 1);
   for (int i = 0; i < 300; ++i) wave(i, 0) = std::sin(2 * std::numbers::pi * (i + 7) / 60.0);  // extremes at 8 + 30 j
   const Ranking r = select_key_poses(wave, poses(8));
   for (const RankedPose& p : r.poses) EXPECT_LE(std::abs((p.index - 8) % 30), 1) << p.index;
 }
 
-TEST(KeyPoses, FirstKOfARankingAreTheRankingOfK) {
+TEST(ExtremePoints, FirstKOfARankingAreTheRankingOfK) {
   const Eigen::MatrixXd c = wiggly(500);
   SelectionOptions o = poses(12);
   o.delta = 6.0;
@@ -157,7 +157,7 @@ TEST(KeyPoses, FirstKOfARankingAreTheRankingOfK) {
   }
 }
 
-TEST(KeyPoses, ScoresNeverIncreaseAndNoFrameTwice) {
+TEST(ExtremePoints, ScoresNeverIncreaseAndNoFrameTwice) {
   const Ranking r = select_key_poses(wiggly(400), poses(40));
   std::vector<bool> seen(400, false);
   for (size_t i = 0; i < r.poses.size(); ++i) {
@@ -169,7 +169,7 @@ TEST(KeyPoses, ScoresNeverIncreaseAndNoFrameTwice) {
   }
 }
 
-TEST(KeyPoses, PriorsComeFirstInTheirOrder) {
+TEST(ExtremePoints, PriorsComeFirstInTheirOrder) {
   SelectionOptions o = poses(4);
   o.priors = {100, 60};
   const Ranking r = select_key_poses(three_bumps(), o);
@@ -181,7 +181,7 @@ TEST(KeyPoses, PriorsComeFirstInTheirOrder) {
 
 // A prior beside the largest bump stands for it: the curve adapts there, so the next picks are
 // the other bumps, not the bump's own peak two frames away.
-TEST(KeyPoses, APriorNextToABumpMakesTheNextPickAnotherBump) {
+TEST(ExtremePoints, APriorNextToABumpMakesTheNextPickAnotherBump) {
   SelectionOptions o = poses(3);
   o.priors = {148};
   EXPECT_EQ(indices(select_key_poses(three_bumps(), o)), (std::vector<int>{148, 240, 60}));
@@ -189,7 +189,7 @@ TEST(KeyPoses, APriorNextToABumpMakesTheNextPickAnotherBump) {
   EXPECT_EQ(indices(select_key_poses(three_bumps(), o)), (std::vector<int>{60, 150, 240}));
 }
 
-TEST(KeyPoses, ThresholdStopsWhenTheLargestScoreFallsBelowIt) {
+TEST(ExtremePoints, ThresholdStopsWhenTheLargestScoreFallsBelowIt) {
   SelectionOptions o;
   o.frame_time = kFrameTime;
   o.threshold = 0.4;
@@ -210,7 +210,7 @@ TEST(KeyPoses, ThresholdStopsWhenTheLargestScoreFallsBelowIt) {
   EXPECT_EQ(indices(select_key_poses(three_bumps(), o)).size(), 3u);
 }
 
-TEST(KeyPoses, PriorsAreKeptBelowTheThreshold) {
+TEST(ExtremePoints, PriorsAreKeptBelowTheThreshold) {
   SelectionOptions o;
   o.frame_time = kFrameTime;
   o.threshold = 0.4;
@@ -218,7 +218,7 @@ TEST(KeyPoses, PriorsAreKeptBelowTheThreshold) {
   EXPECT_EQ(indices(select_key_poses(three_bumps(), o)), (std::vector<int>{10, 150, 240, 60}));
 }
 
-TEST(KeyPoses, SegmentWeightsSteerTheChoice) {
+TEST(ExtremePoints, SegmentWeightsSteerTheChoice) {
   SelectionOptions o = poses(2);
   o.segment_weights.assign(300, 1.0);
   for (int i = 100; i < 200; ++i) o.segment_weights[i] = 0.0;  // no pose from the middle segment
@@ -231,7 +231,7 @@ TEST(KeyPoses, SegmentWeightsSteerTheChoice) {
   EXPECT_EQ(r.poses[0].score, 3.0 * r.initial_r[60]);
 }
 
-TEST(KeyPoses, AutomaticDeltaIsTheFirstCandidateThatHalvesTheArcLength) {
+TEST(ExtremePoints, AutomaticDeltaIsTheFirstCandidateThatHalvesTheArcLength) {
   const auto candidate = [](int k, double frame_time) { return 0.1 / frame_time * std::pow(20.0, k / 16.0); };
   // Nothing moves: nothing to average, the smallest window.
   EXPECT_DOUBLE_EQ(automatic_delta(Eigen::MatrixXd::Ones(50, 2), kFrameTime), 3.0);
@@ -254,7 +254,7 @@ TEST(KeyPoses, AutomaticDeltaIsTheFirstCandidateThatHalvesTheArcLength) {
   }
 }
 
-TEST(KeyPoses, AutomaticGammaIsDeltaWithAFloorInSeconds) {
+TEST(ExtremePoints, AutomaticGammaIsDeltaWithAFloorInSeconds) {
   EXPECT_DOUBLE_EQ(automatic_gamma(6.0, kFrameTime), 6.0);        // delta
   EXPECT_DOUBLE_EQ(automatic_gamma(1.0, kFrameTime), 3.0);        // 0.1 s
   EXPECT_DOUBLE_EQ(automatic_gamma(1.0, 1.0 / 120), 12.0);        // the floor is in seconds
@@ -279,7 +279,7 @@ bool all_finite(const Ranking& r) {
 }
 
 // Nothing stands out, so the picks spread in time: first frame, last frame, then the middle.
-TEST(KeyPoses, ConstantCurveGivesSpreadPicksWithScoreZero) {
+TEST(ExtremePoints, ConstantCurveGivesSpreadPicksWithScoreZero) {
   const Eigen::MatrixXd c = Eigen::MatrixXd::Constant(101, 3, 0.7);
   const Ranking r = select_key_poses(c, poses(3));
   EXPECT_TRUE(all_finite(r));
@@ -292,7 +292,7 @@ TEST(KeyPoses, ConstantCurveGivesSpreadPicksWithScoreZero) {
   EXPECT_TRUE(select_key_poses(c, o).poses.empty());  // nothing reaches any threshold
 }
 
-TEST(KeyPoses, TinyCurvesGiveFiniteAnswers) {
+TEST(ExtremePoints, TinyCurvesGiveFiniteAnswers) {
   Eigen::MatrixXd two(2, 2);
   two << 0, 0, 1, 2;
   const Ranking r = select_key_poses(two, poses(2));
@@ -303,7 +303,7 @@ TEST(KeyPoses, TinyCurvesGiveFiniteAnswers) {
   EXPECT_EQ(indices(one), (std::vector<int>{0}));
 }
 
-TEST(KeyPoses, ExtremeWindowsStayFinite) {
+TEST(ExtremePoints, ExtremeWindowsStayFinite) {
   for (double w : {1e-300, 1e-5, 1e6, 1e300}) {
     SelectionOptions o = poses(5);
     o.delta = w;
@@ -313,7 +313,7 @@ TEST(KeyPoses, ExtremeWindowsStayFinite) {
 }
 
 // Eq. 6 runs in parallel; each frame is computed the same way whatever the split.
-TEST(KeyPoses, SameInputSameBytesWhateverTheThreads) {
+TEST(ExtremePoints, SameInputSameBytesWhateverTheThreads) {
   SelectionOptions o = poses(8);
   o.priors = {33};
   set_thread_count(1);
@@ -331,7 +331,7 @@ TEST(KeyPoses, SameInputSameBytesWhateverTheThreads) {
   EXPECT_EQ(a.delta, b.delta);
 }
 
-TEST(KeyPoses, RefusesWhatCannotBeDone) {
+TEST(ExtremePoints, RefusesWhatCannotBeDone) {
   const Eigen::MatrixXd c = three_bumps();
   const auto refused = [&](SelectionOptions o) {
     EXPECT_THROW(select_key_poses(c, o), InputError);
