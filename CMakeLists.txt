@@ -138,8 +138,8 @@ if(TARGET io_tests)
   target_link_libraries(io_tests PRIVATE OpenImageIO::OpenImageIO PkgConfig::CAIRO ${SYNOPSIS_TINYOBJ})
 endif()
 # Figures about a clip and its selection (heatmaps, plots, pose sheets, contact sheets), drawn by
-# cairo and written through io.
-synopsis_stage(figures PUBLIC synopsis_io Eigen3::Eigen PRIVATE PkgConfig::CAIRO)
+# cairo and written through io; selection_figure.h turns the pipeline's result into them.
+synopsis_stage(figures PUBLIC synopsis_io synopsis_pipeline PRIVATE PkgConfig::CAIRO)
 if(TARGET figures_tests)
   target_link_libraries(figures_tests PRIVATE OpenImageIO::OpenImageIO)
 endif()

@@ -7,7 +7,7 @@
 
 #include "cli/clip_options.h"
 #include "cli/commands.h"
-#include "cli/selection_figure.h"
+#include "figures/selection_figure.h"
 #include "pipeline/key_poses.h"
 #include "util/error.h"
 

@@ -38,19 +38,18 @@ void check_request(const FramingRequest& r) {
 
 }  // namespace
 
-Framing frame_motion(const FramingRequest& r) {
-  check_request(r);
-  const Vec3 up = r.up.cast<double>().normalized();
+MotionAxis motion_axis(std::span<const Eigen::Vector3f> trajectory, const Vec3& up, const Vec3& facing,
+                       double min_travel_length) {
   // Any orthonormal pair spanning the floor plane.
   const Vec3 helper = std::abs(up.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
   const Vec3 e1 = up.cross(helper).normalized(), e2 = up.cross(e1);
 
   // 1. Principal floor axis of the trajectory.
-  const int n = static_cast<int>(r.trajectory.size());
+  const int n = static_cast<int>(trajectory.size());
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   std::vector<Eigen::Vector2d> floor(n);
   for (int i = 0; i < n; ++i) {
-    const Vec3 p = r.trajectory[i].cast<double>();
+    const Vec3 p = trajectory[i].cast<double>();
     floor[i] = {p.dot(e1), p.dot(e2)};
     mean += floor[i];
   }
@@ -64,29 +63,38 @@ Framing frame_motion(const FramingRequest& r) {
     lo = std::min(lo, q.dot(principal));
     hi = std::max(hi, q.dot(principal));
   }
+
+  MotionAxis result;
+  result.travel = hi - lo;
+  if (hi - lo > 0.0 && hi - lo >= min_travel_length) {
+    result.axis = principal.x() * e1 + principal.y() * e2;
+    // 2. Sign: least-squares slope of position along the axis against time.
+    double slope = 0.0;
+    for (int i = 0; i < n; ++i) slope += (i - 0.5 * (n - 1)) * (floor[i] - mean).dot(principal);
+    if (slope < 0.0) result.axis = -result.axis;
+  } else {
+    result.axis = facing - facing.dot(up) * up;
+    if (result.axis.norm() <= 1e-6 * facing.norm() || facing.norm() == 0.0)
+      throw InputError("framing: the clip barely travels and the facing direction is zero or vertical");
+    result.axis.normalize();
+    result.used_facing = true;
+  }
+  return result;
+}
+
+Framing frame_motion(const FramingRequest& r) {
+  check_request(r);
+  const Vec3 up = r.up.cast<double>().normalized();
   double height_lo = std::numeric_limits<double>::infinity(), height_hi = -height_lo;
   for (const auto& p : r.points) {
     height_lo = std::min(height_lo, p.cast<double>().dot(up));
     height_hi = std::max(height_hi, p.cast<double>().dot(up));
   }
-
+  const MotionAxis motion = motion_axis(r.trajectory, up, r.facing.cast<double>(), r.min_travel * (height_hi - height_lo));
+  const Vec3 axis = motion.axis;
   Framing result;
-  result.travel = static_cast<float>(hi - lo);
-  Vec3 axis;
-  if (hi - lo > 0.0 && hi - lo >= r.min_travel * (height_hi - height_lo)) {
-    axis = principal.x() * e1 + principal.y() * e2;
-    // 2. Sign: least-squares slope of position along the axis against time.
-    double slope = 0.0;
-    for (int i = 0; i < n; ++i) slope += (i - 0.5 * (n - 1)) * (floor[i] - mean).dot(principal);
-    if (slope < 0.0) axis = -axis;
-  } else {
-    const Vec3 facing = r.facing.cast<double>();
-    axis = facing - facing.dot(up) * up;
-    if (axis.norm() <= 1e-6 * facing.norm() || facing.norm() == 0.0)
-      throw InputError("framing: the clip barely travels and the facing direction is zero or vertical");
-    axis.normalize();
-    result.used_facing = true;
-  }
+  result.travel = static_cast<float>(motion.travel);
+  result.used_facing = motion.used_facing;
 
   // 3. Orientation: right = axis, forward horizontal-perpendicular tilted down.
   const double e = radians(r.elevation);

@@ -35,6 +35,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <span>
 #include <vector>
 
 #include "render/camera.h"
@@ -62,5 +63,17 @@ struct Framing {
 };
 
 Framing frame_motion(const FramingRequest& request);
+
+// Steps 1 and 2 alone, for pictures that are not rendered (pose sheets): the motion axis of a
+// root trajectory, given `min_travel_length`, the travel below which `facing` is used (frame_motion
+// passes min_travel x the points' extent along up). up must be unit. InputError when facing is
+// needed but zero or parallel to up.
+struct MotionAxis {
+  Eigen::Vector3d axis;  // unit, perpendicular to up: the picture's right()
+  double travel = 0.0;   // extent of the trajectory along the principal floor axis
+  bool used_facing = false;
+};
+MotionAxis motion_axis(std::span<const Eigen::Vector3f> trajectory, const Eigen::Vector3d& up,
+                       const Eigen::Vector3d& facing, double min_travel_length);
 
 }  // namespace synopsis

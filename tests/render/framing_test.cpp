@@ -109,6 +109,29 @@ TEST(Framing, AClipThatBarelyTravelsUsesTheFacingDirection) {
   EXPECT_THROW(frame_motion(r), InputError);
 }
 
+TEST(MotionAxis, IsThePrincipalFloorAxisPointingTheWayThePathGoes) {
+  // A zig-zag whose principal axis is -x with a sideways wobble in z; y (up) is ignored.
+  std::vector<Eigen::Vector3f> path;
+  for (int i = 0; i < 20; ++i) path.emplace_back(-0.5f * i, 3.0f * (i % 2), (i % 2) ? 0.3f : -0.3f);
+  const MotionAxis a = motion_axis(path, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), 1.0);
+  EXPECT_FALSE(a.used_facing);
+  EXPECT_NEAR(a.axis.x(), -1.0, 1e-3);
+  EXPECT_NEAR(a.axis.y(), 0.0, 1e-12);
+  EXPECT_NEAR(a.travel, 9.5, 1e-2);
+  // Played backwards it points the other way.
+  std::reverse(path.begin(), path.end());
+  EXPECT_NEAR(motion_axis(path, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), 1.0).axis.x(), 1.0, 1e-3);
+}
+
+TEST(MotionAxis, UsesTheFacingOnTheFloorBelowTheMinimumTravel) {
+  const std::vector<Eigen::Vector3f> path = {{0, 1, 0}, {0.1f, 1, 0}, {0.2f, 1, 0}};
+  const MotionAxis a = motion_axis(path, Eigen::Vector3d::UnitY(), Eigen::Vector3d(0, 0.5, -2), 0.5);
+  EXPECT_TRUE(a.used_facing);
+  EXPECT_NEAR(a.axis.z(), -1.0, 1e-12);
+  EXPECT_NEAR(a.travel, 0.2, 1e-6);
+  EXPECT_THROW(motion_axis(path, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitY(), 0.5), InputError);
+}
+
 TEST(Framing, RejectsBadRequests) {
   FramingRequest r = walk(Eigen::Vector3f::UnitX(), 2.0f, Camera::Projection::kPerspective);
   FramingRequest no_points = r;

@@ -1,5 +1,6 @@
-// selection_figure.h — the pictures `synopsis select` can draw besides its table: how the poses
-// were chosen (--plot, paper Figures 6 and 11) and the chosen poses as stick figures (--sheet).
+// selection_figure.h — a selection as figures: how the poses were chosen (paper Figures 6 and 11;
+// `synopsis select --plot`) and the chosen poses as stick figures (`--sheet`). The bridge from
+// the pipeline's KeyPoseResult to the plain figure data of selection_plot.h and stick_figures.h.
 #pragma once
 
 #include <string>
@@ -7,7 +8,7 @@
 
 #include "pipeline/key_poses.h"
 
-namespace synopsis::cli {
+namespace synopsis {
 
 struct MethodResult {
   KeyPoseMethod method;
@@ -21,7 +22,7 @@ void write_selection_figure(const std::string& path, const Clip& clip, const std
                             const std::vector<int>& moment_frames = {}, double tolerance = 0.1);
 
 // The key poses in time order as stick figures labelled with rank, frame and time, plus a strobe
-// of all of them, seen perpendicular to the principal horizontal motion axis.
+// of all of them, seen perpendicular to the motion axis as a render is (framing.h).
 void write_pose_sheet(const std::string& path, const Clip& clip, const KeyPoseResult& result);
 
-}  // namespace synopsis::cli
+}  // namespace synopsis

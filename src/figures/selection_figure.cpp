@@ -1,15 +1,16 @@
-#include "cli/selection_figure.h"
+#include "figures/selection_figure.h"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <limits>
 
 #include "figures/selection_plot.h"
 #include "figures/stick_figures.h"
 #include "motion/kinematics.h"
+#include "render/framing.h"
 
-namespace synopsis::cli {
+namespace synopsis {
 
 namespace {
 
@@ -31,37 +32,29 @@ int side_of(const std::string& name) {
   return 0;
 }
 
-// Screen x along the principal horizontal axis of the root's path (pointing from its start to its
-// end), y up: the camera looks perpendicular to the motion (paper section 6). A clip that stays in
-// place is seen from the side of the body's mean facing direction.
-StickView view_of(const Clip& clip, const std::vector<int>& frames) {
+// The render's view (strobe.h, framing.h's motion_axis): x along the principal floor axis of the
+// root's path from the first key pose to the last, pointing the way it goes, y up, so the poses
+// read left to right as in a render. A clip that stays in place is seen from the side of the
+// body's mean facing direction over that span.
+StickView view_of(const Clip& clip, const std::vector<KeyPose>& poses) {
   const Motion& m = clip.motion;
-  const int first = frames.front(), last = frames.back();
-  Eigen::MatrixXd xz(frames.size(), 2);
-  for (size_t i = 0; i < frames.size(); ++i) {
-    const Eigen::Vector3d& p = m.translation(frames[i], 0);
-    xz.row(static_cast<Eigen::Index>(i)) << p.x(), p.z();
+  int first = poses.front().frame, last = first;
+  for (const KeyPose& p : poses) first = std::min(first, p.frame), last = std::max(last, p.frame);
+  std::vector<Eigen::Vector3f> path;
+  Eigen::Vector3d facing = Eigen::Vector3d::Zero();
+  for (int f = first; f <= last; ++f) {
+    path.push_back(m.translation(f, 0).cast<float>());
+    facing += m.rotation(f, 0) * Eigen::Vector3d::UnitZ();
   }
-  const Eigen::RowVector2d mean = xz.colwise().mean();
-  const Eigen::MatrixXd centred = xz.rowwise() - mean;
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> pca(centred.transpose() * centred / static_cast<double>(frames.size()));
-  Eigen::Vector2d axis = pca.eigenvectors().col(1);
-  const double spread = std::sqrt(std::max(0.0, pca.eigenvalues()[1]));
-  Eigen::Vector3d right;
-  const WorldPose pose = forward_kinematics(clip.skeleton, m, first);
-  double low = pose.positions[0].y(), high = low;
-  for (const Eigen::Vector3d& p : pose.positions) low = std::min(low, p.y()), high = std::max(high, p.y());
-  if (spread > 0.1 * (high - low)) {  // travels more than a tenth of its height
-    right = Eigen::Vector3d(axis.x(), 0, axis.y());
-    const Eigen::Vector3d travel = m.translation(last, 0) - m.translation(first, 0);
-    if (travel.dot(right) < 0) right = -right;
-  } else {
-    Eigen::Vector3d facing = Eigen::Vector3d::Zero();
-    for (int f : frames) facing += m.rotation(f, 0) * Eigen::Vector3d::UnitZ();
-    facing.y() = 0;
-    right = facing.norm() > 1e-9 ? facing.normalized() : Eigen::Vector3d::UnitX();
-  }
-  return {right.normalized(), Eigen::Vector3d::UnitY()};
+  facing.y() = 0;
+  if (facing.norm() <= 1e-9) facing = Eigen::Vector3d::UnitZ();
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (const KeyPose& p : poses)
+    for (const Eigen::Vector3d& q : forward_kinematics(clip.skeleton, m, p.frame).positions)
+      low = std::min(low, q.y()), high = std::max(high, q.y());
+  const double min_travel = FramingRequest{}.min_travel * (high - low);
+  const MotionAxis axis = motion_axis(path, Eigen::Vector3d::UnitY(), facing.normalized(), min_travel);
+  return {axis.axis, Eigen::Vector3d::UnitY()};
 }
 
 }  // namespace
@@ -110,10 +103,10 @@ void write_pose_sheet(const std::string& path, const Clip& clip, const KeyPoseRe
     std::snprintf(label, sizeof label, "rank %d \xc2\xb7 frame %d \xc2\xb7 %.2f s", p.rank, p.frame, p.time);
     sheet.poses.push_back({forward_kinematics(clip.skeleton, clip.motion, p.frame).positions, label, p.rank});
   }
-  sheet.view = view_of(clip, result.aspects.frames);
+  sheet.view = view_of(clip, result.poses);
   sheet.columns = std::min<int>(static_cast<int>(by_time.size()), 8);
   sheet.strobe = true;
   write_pose_sheet_png(path, sheet);
 }
 
-}  // namespace synopsis::cli
+}  // namespace synopsis
