@@ -12,7 +12,7 @@
 
 #include "cli/clip_options.h"
 #include "cli/commands.h"
-#include "cli/picture_metadata.h"
+#include "illustrate/picture_metadata.h"
 #include "illustrate/render_job.h"
 #include "io/atomic_file.h"
 #include "io/obj_export.h"

@@ -31,7 +31,7 @@
 #include <string>
 #include <vector>
 
-#include "io/image_metadata.h"
+#include "render/image_metadata.h"
 
 namespace synopsis {
 

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "io/image_metadata.h"
+#include "render/image_metadata.h"
 
 namespace synopsis {
 

@@ -14,7 +14,7 @@
 #include <Eigen/Core>
 #include <filesystem>
 
-#include "io/image_metadata.h"
+#include "render/image_metadata.h"
 #include "render/frame.h"
 
 namespace synopsis {

@@ -60,7 +60,7 @@
 #include <filesystem>
 
 #include "render/page.h"
-#include "io/image_metadata.h"
+#include "render/image_metadata.h"
 #include "render/frame.h"
 
 namespace synopsis {

@@ -24,7 +24,7 @@
 #include <span>
 #include <string_view>
 
-#include "io/image_metadata.h"
+#include "render/image_metadata.h"
 
 // cairo's own declaration, repeated so that including png.h does not need cairo's headers.
 typedef struct _cairo_surface cairo_surface_t;

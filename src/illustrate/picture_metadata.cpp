@@ -1,8 +1,8 @@
-#include "cli/picture_metadata.h"
+#include "illustrate/picture_metadata.h"
 
 #include <filesystem>
 
-namespace synopsis::cli {
+namespace synopsis {
 
 std::string list_text(const std::vector<int>& values) {
   std::string s = "[";
@@ -28,4 +28,4 @@ ImageMetadata picture_metadata(const RenderJobResult& r, const std::string& clip
   return m;
 }
 
-}  // namespace synopsis::cli
+}  // namespace synopsis

@@ -1,20 +1,19 @@
-#include "cli/batch_picture.h"
-
-#include "illustrate/style_plan.h"
-#include "cli/picture_metadata.h"
+#include "batch/picture.h"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "illustrate/render_job.h"
 #include "figures/contact_sheet.h"
+#include "illustrate/picture_metadata.h"
+#include "illustrate/render_job.h"
+#include "illustrate/style_plan.h"
 #include "io/page_file.h"
 #include "motion/clip.h"
 #include "util/error.h"
 
-namespace synopsis::cli {
+namespace synopsis {
 
 namespace fs = std::filesystem;
 
@@ -125,4 +124,4 @@ std::optional<PictureFacts> up_to_date(const LibraryClip& clip, const fs::path& 
   return facts;
 }
 
-}  // namespace synopsis::cli
+}  // namespace synopsis

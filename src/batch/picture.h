@@ -1,4 +1,4 @@
-// batch_picture.h — one clip's picture in a batch: rendering it with the metadata a later run
+// picture.h — one clip's picture in a batch: rendering it with the metadata a later run
 // reads back, and deciding whether an existing picture is still good.
 //
 // The picture's metadata (PNG text chunks) beside Software:
@@ -23,10 +23,10 @@
 #include <vector>
 
 #include "aspects/aspects.h"
-#include "cli/batch_library.h"
+#include "batch/library.h"
 #include "scene/scene_file.h"
 
-namespace synopsis::cli {
+namespace synopsis {
 
 // What a picture shows, as its metadata records it: the manifest's frames, fps and ranks.
 struct PictureFacts {
@@ -49,4 +49,4 @@ PictureFacts render_one(const SceneSpec& scene, const AspectOptions& aspects, co
 // a missing or unreadable picture.
 std::optional<PictureFacts> up_to_date(const LibraryClip& clip, const std::filesystem::path& out, const std::string& settings);
 
-}  // namespace synopsis::cli
+}  // namespace synopsis

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "illustrate/render_job.h"
-#include "io/image_metadata.h"
+#include "render/image_metadata.h"
 
-namespace synopsis::cli {
+namespace synopsis {
 
 // "[a, b, c]".
 std::string list_text(const std::vector<int>& values);
@@ -23,4 +23,4 @@ std::vector<int> pose_values(const StrobeReport& report, int PoseReport::*field)
 // `extra` goes in before the description.
 ImageMetadata picture_metadata(const RenderJobResult& r, const std::string& clip, const ImageMetadata& extra = {});
 
-}  // namespace synopsis::cli
+}  // namespace synopsis

@@ -1,4 +1,4 @@
-#include "cli/batch_library.h"
+#include "batch/library.h"
 
 #include <algorithm>
 #include <charconv>
@@ -7,7 +7,7 @@
 
 #include "util/error.h"
 
-namespace synopsis::cli {
+namespace synopsis {
 
 namespace fs = std::filesystem;
 
@@ -108,4 +108,4 @@ bool in_shard(const LibraryClip& clip, const Shard& shard) {
   return fnv1a64(clip.relative) % static_cast<std::uint64_t>(shard.count) == static_cast<std::uint64_t>(shard.index - 1);
 }
 
-}  // namespace synopsis::cli
+}  // namespace synopsis

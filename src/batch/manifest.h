@@ -1,4 +1,4 @@
-// batch_manifest.h — what a batch did, clip by clip: manifest.json and manifest.csv in OUTDIR.
+// manifest.h — what a batch did, clip by clip: manifest.json and manifest.csv in OUTDIR.
 //
 // One entry per clip of the run (the shard's clips when sharded), in the library's order:
 //
@@ -24,7 +24,7 @@
 #include <string_view>
 #include <vector>
 
-namespace synopsis::cli {
+namespace synopsis {
 
 enum class EntryStatus { kRendered, kUpToDate, kError };
 const char* status_name(EntryStatus status);  // "rendered" | "up to date" | "error"
@@ -47,4 +47,4 @@ std::string csv_field(std::string_view text);
 // OUTDIR/manifest<suffix>.json and .csv (suffix: Shard::suffix()).
 void write_manifest(const std::filesystem::path& outdir, const std::string& suffix, const std::vector<BatchEntry>& entries);
 
-}  // namespace synopsis::cli
+}  // namespace synopsis

@@ -1,11 +1,11 @@
-#include "cli/batch_manifest.h"
+#include "batch/manifest.h"
 
 #include <charconv>
 #include <nlohmann/json.hpp>
 
 #include "io/atomic_file.h"
 
-namespace synopsis::cli {
+namespace synopsis {
 
 const char* status_name(EntryStatus status) {
   switch (status) {
@@ -85,4 +85,4 @@ void write_manifest(const std::filesystem::path& outdir, const std::string& suff
   write_file_atomically(outdir / ("manifest" + suffix + ".csv"), manifest_csv(entries));
 }
 
-}  // namespace synopsis::cli
+}  // namespace synopsis

@@ -1,4 +1,4 @@
-// batch_library.h — the clips of a library folder for `synopsis batch`, where each one's picture
+// library.h — the clips of a library folder for `synopsis batch`, where each one's picture
 // goes, and which of them a shard takes.
 //
 // Clips: every regular file under the folder, at any depth, ending in .bvh or .amc (any case; an
@@ -24,7 +24,7 @@
 #include <string_view>
 #include <vector>
 
-namespace synopsis::cli {
+namespace synopsis {
 
 struct LibraryClip {
   std::string relative;        // under the library folder, forward slashes: "walks/cmu_02_01.bvh"
@@ -49,4 +49,4 @@ Shard parse_shard(const std::string& text);
 std::uint64_t fnv1a64(std::string_view bytes);
 bool in_shard(const LibraryClip& clip, const Shard& shard);
 
-}  // namespace synopsis::cli
+}  // namespace synopsis

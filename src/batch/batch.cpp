@@ -1,0 +1,203 @@
+#include "batch/batch.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "batch/picture.h"
+#include "figures/contact_sheet.h"
+#include "illustrate/style_plan.h"
+#include "util/error.h"
+#include "util/parallel.h"
+
+namespace synopsis {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr auto kCheckpoint = std::chrono::seconds(2);
+constexpr int kCellWidth = 240;  // the contact sheet's image boxes
+
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+// One line that names the clip's file.
+std::string one_line_error(std::string message, const LibraryClip& clip) {
+  std::replace(message.begin(), message.end(), '\n', ' ');
+  if (message.find(clip.file.string()) == std::string::npos) message = clip.file.string() + ": " + message;
+  return message;
+}
+
+// The clips of a plan in flight: entries by clip index, which are finished, the checkpoint.
+class Run {
+ public:
+  explicit Run(const BatchPlan& plan)
+      : plan_(plan), entries_(plan.clips.size()), finished_(plan.clips.size(), 0) {}
+
+  void run(int jobs, Progress* progress, const std::function<bool()>& stop) {
+    const std::vector<LibraryClip>& clips = plan_.clips;
+    std::atomic<size_t> next{0};
+    std::vector<std::exception_ptr> failures(static_cast<size_t>(jobs));
+    const auto worker = [&](size_t job) {
+      try {
+        for (size_t i = next++; i < clips.size() && !(stop && stop()); i = next++) {
+          if (progress) progress->set_label(clips[i].relative);
+          entries_[i] = process(clips[i]);
+          if (progress) progress->advance();
+          finish(i);
+        }
+      } catch (...) {  // the checkpoint could not be written: stop taking clips, report after the join
+        failures[job] = std::current_exception();
+        next = clips.size();
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int j = 1; j < jobs; ++j) pool.emplace_back(worker, static_cast<size_t>(j));
+    worker(0);
+    for (std::thread& t : pool) t.join();
+    for (const std::exception_ptr& f : failures)
+      if (f) std::rethrow_exception(f);
+  }
+
+  // The entries of the clips finished so far, in the library's order.
+  std::vector<BatchEntry> done() const {
+    std::vector<BatchEntry> out;
+    for (size_t k = 0; k < entries_.size(); ++k)
+      if (finished_[k]) out.push_back(entries_[k]);
+    return out;
+  }
+
+ private:
+  BatchEntry process(const LibraryClip& clip) const {
+    const BatchRequest& r = plan_.request;
+    const auto start = Clock::now();
+    BatchEntry e;
+    e.clip = clip.relative;
+    const fs::path out = r.outdir / clip.output;
+    try {
+      std::optional<PictureFacts> facts = r.force ? std::nullopt : up_to_date(clip, out, plan_.settings);
+      e.status = facts ? EntryStatus::kUpToDate : EntryStatus::kRendered;
+      if (!facts) {
+        SceneSpec s = r.scene;
+        s.clip = clip.file.string();
+        facts = render_one(s, r.aspects, out, clip.relative, plan_.settings);
+      }
+      e.frames = facts->frames;
+      e.fps = facts->fps;
+      e.ranks = facts->ranks;
+      e.output = clip.output;
+    } catch (const InputError& x) {
+      e.status = EntryStatus::kError;
+      e.error = one_line_error(x.what(), clip);
+    } catch (const std::bad_alloc&) {
+      e.status = EntryStatus::kError;
+      e.error = one_line_error("out of memory", clip);
+    } catch (const std::exception& x) {
+      e.status = EntryStatus::kError;
+      e.error = one_line_error(std::string("internal error: ") + x.what(), clip);
+    }
+    e.seconds = seconds_since(start);
+    return e;
+  }
+
+  // Records clip i as finished and rewrites the manifest of the finished clips if it is time.
+  void finish(size_t i) {
+    std::lock_guard lock(mutex_);
+    finished_[i] = 1;
+    if (Clock::now() - last_checkpoint_ < kCheckpoint) return;
+    write_manifest(plan_.request.outdir, plan_.request.shard.suffix(), done());
+    last_checkpoint_ = Clock::now();
+  }
+
+  const BatchPlan& plan_;
+  std::vector<BatchEntry> entries_;
+  std::vector<char> finished_;
+  std::mutex mutex_;  // finished_, the checkpoint
+  Clock::time_point last_checkpoint_ = Clock::now();
+};
+
+std::string sheet_title(const BatchPlan& plan, size_t done) {
+  const int n = static_cast<int>(plan.clips.size());
+  const Shard& shard = plan.request.shard;
+  const std::string count = std::to_string(n) + (n == 1 ? " clip" : " clips");
+  std::string title = library_name(plan.request.library) + " \u2014 " +
+                      (shard.whole() ? count
+                                     : "shard " + std::to_string(shard.index) + " of " + std::to_string(shard.count) +
+                                           ", " + std::to_string(n) + " of " + std::to_string(plan.library_clips) +
+                                           " clips");
+  if (static_cast<int>(done) < n) title += ", stopped after " + std::to_string(done);
+  return title;
+}
+
+}  // namespace
+
+std::string library_name(const fs::path& dir) {
+  fs::path p = dir.lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();  // "mocap/" names "mocap"
+  fs::path name = p.filename();
+  if (name.empty() || name == "." || name == "..") {
+    std::error_code ec;
+    name = fs::weakly_canonical(dir, ec).filename();
+  }
+  return name.empty() ? dir.string() : name.string();
+}
+
+BatchPlan plan_batch(const BatchRequest& request) {
+  BatchPlan plan{request, {}, 0, settings_fingerprint(request.scene, request.aspects)};
+  const std::vector<LibraryClip> library = find_clips(request.library);
+  plan.library_clips = static_cast<int>(library.size());
+  for (const LibraryClip& c : library)
+    if (in_shard(c, request.shard)) plan.clips.push_back(c);
+  std::error_code ec;
+  if (fs::exists(request.outdir, ec) && !fs::is_directory(request.outdir, ec))
+    throw InputError(request.outdir.string() + ": expected an output folder, not a file");
+  return plan;
+}
+
+BatchResult run_batch(const BatchPlan& plan, Progress* progress, const std::function<bool()>& stop) {
+  const BatchRequest& r = plan.request;
+  std::error_code ec;
+  fs::create_directories(r.outdir, ec);
+  if (ec) throw InputError(r.outdir.string() + ": cannot create the output folder: " + ec.message());
+
+  const int n = static_cast<int>(plan.clips.size());
+  const int jobs = std::clamp(r.jobs, 1, std::max(n, 1));
+  const int cores = r.threads > 0 ? r.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  set_thread_count(std::max(1, cores / jobs));
+  Run run(plan);
+  run.run(jobs, progress, stop);
+  if (progress) progress->finish();  // the bar's line is finished before the caller prints
+
+  BatchResult result;
+  result.entries = run.done();
+  result.clips = n;
+  result.library_clips = plan.library_clips;
+  result.stopped = static_cast<int>(result.entries.size()) < n;
+  write_manifest(r.outdir, r.shard.suffix(), result.entries);
+
+  std::vector<ContactSheetEntry> cells;
+  for (const BatchEntry& e : result.entries) {
+    const bool error = e.status == EntryStatus::kError;
+    cells.push_back({error ? fs::path() : r.outdir / *e.output, e.clip, error});
+    result.rendered += e.status == EntryStatus::kRendered;
+    result.up_to_date += e.status == EntryStatus::kUpToDate;
+    result.failed += error;
+  }
+  ContactSheetOptions sheet;
+  sheet.title = sheet_title(plan, result.entries.size());
+  sheet.cell_width = kCellWidth;
+  const StylePlan style = plan_style(r.scene);
+  sheet.cell_height =
+      std::clamp(static_cast<int>(std::lround(static_cast<double>(kCellWidth) * style.height / style.width)), 60, 480);
+  result.sheet = r.outdir / ("contact-sheet" + r.shard.suffix() + ".png");
+  write_contact_sheet(result.sheet, cells, sheet);
+  return result;
+}
+
+}  // namespace synopsis
