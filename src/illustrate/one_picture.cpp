@@ -22,13 +22,13 @@ struct Probe {
   std::vector<std::uint64_t> masks;  // the poses' bits only
 };
 
-Probe probe_pass(const StyleInputs& in, const Clip& clip, const std::vector<KeyPose>& poses, const SceneSpec& scene,
+Probe probe_pass(const StyleInputs& in, const Clip& clip, const std::vector<KeyPose>& poses, const StrobeLook& look,
                  const StylePlan& plan) {
   const PictureSettings probe{kProbeWidth, std::max(8, static_cast<int>(std::lround(static_cast<double>(plan.height) * kProbeWidth / plan.width))), 1, false};
   Probe p;
   StrobeSetup setup;
   setup.props = in.props;
-  p.scene = build_strobe(clip, poses, in.rig, scene, probe, in.materials, std::move(setup));
+  p.scene = build_strobe(clip, poses, in.rig, look, probe, in.materials, std::move(setup));
   p.frame = render(p.scene.world, p.scene.camera, p.scene.options);
   p.masks = pose_masks(p.frame, static_cast<int>(poses.size()));
   return p;
@@ -73,14 +73,15 @@ std::vector<Eigen::Vector3f> expand(const Probe& p, const std::vector<KeyPose>& 
 
 }  // namespace
 
-OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const SceneSpec& scene, const StylePlan& plan) {
+OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan) {
   OnePicture out;
-  KeyPoseOptions options = key_pose_options(scene, in.aspects, plan.poses);
+  KeyPoseOptions options = request.selection;
+  options.selection.poses = plan.poses;
   const bool thumbnail = plan.style == Style::kThumbnail;
   const int requested = plan.poses;
   const bool strobe = plan.style == Style::kStrobe;
   if (plan.composition.extra_poses > 0) {  // the extra candidates, as many as the clip and the picture allow
-    const int frames = static_cast<int>(analysis_file_frames(clip.skeleton, clip.motion, in.aspects).size());
+    const int frames = static_cast<int>(analysis_file_frames(clip.skeleton, clip.motion, options.aspects).size());
     const int room = std::min(frames, kMaxInstances - static_cast<int>(in.props.size())) - requested;
     options.selection.poses += std::clamp(room, 0, plan.composition.extra_poses);
   }
@@ -90,7 +91,7 @@ OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const Sce
   StrobeSetup setup;
   setup.props = in.props;
   if (strobe || thumbnail) {
-    const Probe p = probe_pass(in, clip, candidates, scene, plan);
+    const Probe p = probe_pass(in, clip, candidates, request.look, plan);
     out.stats += p.frame.stats;
     out.decisions = compose(p, static_cast<int>(candidates.size()), requested, plan.composition);
     shown.clear();
@@ -104,18 +105,18 @@ OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const Sce
   }
   if (plan.style == Style::kExpanded) {
     ExpandedLayoutReport layout;
-    const Probe p = probe_pass(in, clip, candidates, scene, plan);
+    const Probe p = probe_pass(in, clip, candidates, request.look, plan);
     out.stats += p.frame.stats;
     setup.shifts = expand(p, candidates, &layout);
     out.layout = layout;
   }
-  if ((scene.trajectory || scene.arrow) && setup.shifts.empty()) {  // the cue's path is framed too
+  if (request.cues() && setup.shifts.empty()) {  // the cue's path is framed too
     int first = shown.front().frame, last = first;
     for (const KeyPose& p : shown) first = std::min(first, p.frame), last = std::max(last, p.frame);
     setup.track = floor_path(clip, first, last, 0.0f);
   }
-  const PictureSettings settings{plan.width, plan.height, plan.spp, scene.outline};
-  RenderedStrobe picture = render_strobe(clip, shown, in.rig, scene, settings, in.materials, std::move(setup), in.tally.on_tile());
+  const PictureSettings settings{plan.width, plan.height, plan.spp, request.outline};
+  RenderedStrobe picture = render_strobe(clip, shown, in.rig, request.look, settings, in.materials, std::move(setup), in.tally.on_tile());
   out.stats += picture.frame.stats;
   if (out.layout) out.layout->overlap_after = picture.report.total_overlap;
   out.panel.rect = {0, 0, picture.frame.width, picture.frame.height};
@@ -125,7 +126,7 @@ OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const Sce
   return out;
 }
 
-std::vector<PageMark> pose_cues(const Clip& clip, const PanelResult& panel, const SceneSpec& scene) {
+std::vector<PageMark> pose_cues(const Clip& clip, const PanelResult& panel, const StyleRequest& request) {
   const StrobeScene& s = panel.scene;
   const std::span<const TriangleMesh> meshes(s.meshes.data(), s.poses.size());
   const float floor = s.world.floor.height;
@@ -133,8 +134,8 @@ std::vector<PageMark> pose_cues(const Clip& clip, const PanelResult& panel, cons
   for (size_t i = 0; i < by_time.size(); ++i) by_time[i] = i;
   std::stable_sort(by_time.begin(), by_time.end(), [&](size_t a, size_t b) { return s.poses[a].frame < s.poses[b].frame; });
   PathStyle style;
-  style.line = scene.trajectory;
-  style.arrow = scene.arrow;
+  style.line = request.trajectory;
+  style.arrow = request.arrow;
   const int first = s.poses[by_time.front()].frame;
   const std::vector<Eigen::Vector3f> span = floor_path(clip, first, s.poses[by_time.back()].frame, floor);
   for (size_t i : by_time) {
@@ -146,6 +147,24 @@ std::vector<PageMark> pose_cues(const Clip& clip, const PanelResult& panel, cons
   // through where they stand, in time order.
   const std::vector<Eigen::Vector3f> path = s.shifts.empty() ? span : style.dots;
   return path_marks(path, track_lead(s.camera, meshes), s.camera, panel.rect, style);
+}
+
+StyleResult render_picture_page(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan) {
+  in.tally.expect(static_cast<std::int64_t>(plan.width) * plan.height);
+  OnePicture one = render_one_picture(in, clip, request, plan);
+  StyleResult out;
+  out.key_poses = std::move(one.key_poses);
+  out.decisions = std::move(one.decisions);
+  out.layout = one.layout;
+  out.stats = one.stats;
+  out.page.width = plan.width;
+  out.page.height = plan.height;
+  out.page.background = plan.background;
+  out.page.alpha = request.look.alpha;
+  if (request.cues()) out.page.marks = pose_cues(clip, one.panel, request);
+  out.page.panels.push_back({one.panel.rect, std::move(one.frame)});
+  out.panels.push_back(std::move(one.panel));
+  return out;
 }
 
 }  // namespace synopsis

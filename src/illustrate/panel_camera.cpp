@@ -12,12 +12,12 @@
 namespace synopsis {
 
 std::vector<Camera> panel_cameras(const Clip& clip, const std::vector<KeyPose>& poses,
-                                  const std::vector<TriangleMesh>& meshes, const SceneSpec& scene, float aspect,
+                                  const std::vector<TriangleMesh>& meshes, const CameraSpec& camera, float aspect,
                                   const std::vector<Eigen::Vector3f>& dots) {
   SYNOPSIS_CHECK(meshes.size() == poses.size() && !poses.empty());
   SYNOPSIS_CHECK(dots.empty() || dots.size() == poses.size());
-  if (const std::optional<Camera> fixed = fixed_camera(scene.camera)) return std::vector<Camera>(poses.size(), *fixed);
-  FramingRequest request = strobe_framing(clip, poses, meshes, scene, aspect);
+  if (const std::optional<Camera> fixed = fixed_camera(camera)) return std::vector<Camera>(poses.size(), *fixed);
+  FramingRequest request = strobe_framing(clip, poses, meshes, camera, aspect);
   const Framing view = frame_motion(request);
   const Eigen::Vector3f right = view.motion_axis;
   // The cue runs on the floor in front of the figures (cues.h): each panel frames its pose's dot

@@ -36,7 +36,7 @@ namespace synopsis {
 // cue (cues.h) the point on the floor under each pose, which its panel then frames too, moved
 // towards the eye as the cue is drawn.
 std::vector<Camera> panel_cameras(const Clip& clip, const std::vector<KeyPose>& poses,
-                                  const std::vector<TriangleMesh>& meshes, const SceneSpec& scene, float aspect,
+                                  const std::vector<TriangleMesh>& meshes, const CameraSpec& camera, float aspect,
                                   const std::vector<Eigen::Vector3f>& dots = {});
 
 }  // namespace synopsis

@@ -33,8 +33,8 @@ PageRect page_rect(const PixelRect& r) { return {r.x, r.y, r.width, r.height}; }
 
 }  // namespace
 
-void render_pose_panels(const StyleInputs& in, const StylePlan& plan, RenderJobResult* r) {
-  const SceneSpec& spec = r->scene;
+StyleResult render_pose_panels(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan) {
+  StyleResult out;
   SYNOPSIS_CHECK(plan.layout.has_value());
   const PageTemplate& layout = *plan.layout;
   PagePlacement placement = place_page(layout, plan.width, plan.height);
@@ -44,24 +44,26 @@ void render_pose_panels(const StyleInputs& in, const StylePlan& plan, RenderJobR
     for (PanelPlace& place : placement.panels) place.image.width = w, place.image.height = h;
   }
 
-  r->key_poses = find_key_poses(r->clip, key_pose_options(spec, in.aspects, plan.poses));
-  std::vector<KeyPose> by_time = r->key_poses.poses;
+  KeyPoseOptions selection = request.selection;
+  selection.selection.poses = plan.poses;
+  out.key_poses = find_key_poses(clip, selection);
+  std::vector<KeyPose> by_time = out.key_poses.poses;
   std::stable_sort(by_time.begin(), by_time.end(), [](const KeyPose& a, const KeyPose& b) { return a.frame < b.frame; });
   const std::vector<int> shows = pose_of_panel(plan, by_time);
   std::vector<int> frames;
   for (const KeyPose& k : by_time) frames.push_back(k.frame);
-  const std::vector<TriangleMesh> meshes = pose_frames(in.rig, r->clip.skeleton, r->clip.motion, frames);
-  const float floor = strobe_floor_height(r->clip, by_time, meshes);
-  const std::vector<Eigen::Vector3f> path = floor_path(r->clip, frames.front(), frames.back(), floor);
+  const std::vector<TriangleMesh> meshes = pose_frames(in.rig, clip.skeleton, clip.motion, frames);
+  const float floor = strobe_floor_height(clip, by_time, meshes);
+  const std::vector<Eigen::Vector3f> path = floor_path(clip, frames.front(), frames.back(), floor);
   std::vector<Eigen::Vector3f> dots;  // under each pose, for a cue
-  if (spec.trajectory || spec.arrow)
+  if (request.cues())
     for (const int f : frames) dots.push_back(path[static_cast<size_t>(f - frames.front())]);
 
-  r->page.width = plan.width;
-  r->page.height = plan.height;
-  r->page.background = layout.page.background;
-  r->page.alpha = spec.image.alpha;
-  add_title(layout, placement, r->clip.path, style_name(plan.style), &r->page);
+  out.page.width = plan.width;
+  out.page.height = plan.height;
+  out.page.background = layout.page.background;
+  out.page.alpha = request.look.alpha;
+  add_title(layout, placement, clip.path, style_name(plan.style), &out.page);
   std::set<std::tuple<int, int, int>> renders;  // (pose, width, height): what will be rendered
   std::int64_t pixels = 0;
   for (size_t k = 0; k < placement.panels.size(); ++k)
@@ -77,48 +79,49 @@ void render_pose_panels(const StyleInputs& in, const StylePlan& plan, RenderJobR
     const PageRect rect = page_rect(place.image);
     std::vector<Camera>& shot = cameras[{rect.width, rect.height}];
     if (shot.empty())
-      shot = panel_cameras(r->clip, by_time, meshes, spec, static_cast<float>(rect.width) / static_cast<float>(rect.height), dots);
+      shot = panel_cameras(clip, by_time, meshes, request.look.camera, static_cast<float>(rect.width) / static_cast<float>(rect.height), dots);
     PanelResult panel;
     panel.rect = rect;
     Frame frame;
     const auto key = std::make_tuple(t, rect.width, rect.height);
     if (auto done = rendered.find(key); done != rendered.end()) {  // rows show a pose once a row
-      const PanelResult& same = r->panels[done->second];
+      const PanelResult& same = out.panels[done->second];
       panel.report = same.report;
       panel.scene.poses = same.scene.poses;
       panel.scene.camera = same.scene.camera;
-      frame = r->page.panels[done->second].frame;
+      frame = out.page.panels[done->second].frame;
     } else {
-      const PictureSettings one{rect.width, rect.height, plan.spp, spec.outline};
+      const PictureSettings one{rect.width, rect.height, plan.spp, request.outline};
       StrobeSetup setup;
       setup.props = in.props;
       setup.camera = shot[static_cast<size_t>(t)];
       setup.floor_height = floor;
       setup.opaque = {true};
       RenderedStrobe picture =
-          render_strobe(r->clip, {by_time[static_cast<size_t>(t)]}, in.rig, spec, one, in.materials, std::move(setup), in.tally.on_tile());
-      r->stats += picture.frame.stats;
-      rendered[key] = r->panels.size();
+          render_strobe(clip, {by_time[static_cast<size_t>(t)]}, in.rig, request.look, one, in.materials, std::move(setup), in.tally.on_tile());
+      out.stats += picture.frame.stats;
+      rendered[key] = out.panels.size();
       panel.scene = std::move(picture.scene);
       panel.report = std::move(picture.report);
       frame = std::move(picture.frame);
     }
     PagePanel page_panel{rect, std::move(frame), layout.border.width, layout.border.colour};
-    r->page.panels.push_back(std::move(page_panel));
-    if (spec.trajectory || spec.arrow) {
+    out.page.panels.push_back(std::move(page_panel));
+    if (request.cues()) {
       PathStyle style;
       style.line = true;
-      style.arrow = spec.arrow;
+      style.arrow = request.arrow;
       style.dots = {path[static_cast<size_t>(frames[static_cast<size_t>(t)] - frames.front())]};
       const std::vector<PageMark> cues = path_marks(path, track_lead(shot[static_cast<size_t>(t)], meshes), shot[static_cast<size_t>(t)], rect, style);
-      r->page.marks.insert(r->page.marks.end(), cues.begin(), cues.end());
+      out.page.marks.insert(out.page.marks.end(), cues.begin(), cues.end());
     }
     const KeyPose& pose = by_time[static_cast<size_t>(t)];
-    add_caption(place, {r->clip.path, pose.frame, pose.time, pose.rank, static_cast<int>(k) + 1,
+    add_caption(place, {clip.path, pose.frame, pose.time, pose.rank, static_cast<int>(k) + 1,
                         static_cast<int>(placement.panels.size()), style_name(plan.style)},
-                layout.caption, &r->page);
-    r->panels.push_back(std::move(panel));
+                layout.caption, &out.page);
+    out.panels.push_back(std::move(panel));
   }
+  return out;
 }
 
 }  // namespace synopsis

@@ -62,6 +62,16 @@ KeyPoseOptions key_pose_options(const SceneSpec& scene, const AspectOptions& asp
   return o;
 }
 
+StyleRequest style_request(const SceneSpec& scene, const AspectOptions& aspects) {
+  StyleRequest r;
+  r.look = strobe_look(scene);
+  r.selection = key_pose_options(scene, aspects, 0);
+  r.trajectory = scene.trajectory;
+  r.arrow = scene.arrow;
+  r.outline = scene.outline;
+  return r;
+}
+
 RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspects, const JobProgress& progress) {
   RenderJobResult r;
   r.scene = spec;
@@ -75,35 +85,26 @@ RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspec
   r.rig = std::make_unique<Rig>(spec.rig.kind == RigSpec::Kind::kObj ? bind_obj_mesh(spec.rig.mesh, r.clip.skeleton, {spec.rig.map})
                                                                      : make_mannequin(r.clip.skeleton));
   PixelTally tally(progress);
-  const StyleInputs in{*r.rig, materials, props, aspects, tally};
+  const StyleInputs in{*r.rig, materials, props, tally};
+  const StyleRequest request = style_request(spec, aspects);
+  StyleResult out;
   switch (r.plan.style) {
     case Style::kStrip:
     case Style::kRows:
-    case Style::kPanels: render_pose_panels(in, r.plan, &r); break;
-    case Style::kSegments: render_segments(in, r.plan, &r); break;
+    case Style::kPanels: out = render_pose_panels(in, r.clip, request, r.plan); break;
+    case Style::kSegments: out = render_segments(in, r.clip, request, r.plan); break;
     case Style::kStrobe:
     case Style::kPlain:
     case Style::kExpanded:
-    case Style::kThumbnail: {
-      tally.expect(static_cast<std::int64_t>(r.plan.width) * r.plan.height);
-      OnePicture one = render_one_picture(in, r.clip, spec, r.plan);
-      r.key_poses = std::move(one.key_poses);
-      r.decisions = std::move(one.decisions);
-      r.layout = one.layout;
-      r.stats = one.stats;
-      r.page.width = r.plan.width;
-      r.page.height = r.plan.height;
-      r.page.background = r.plan.background;
-      r.page.alpha = spec.image.alpha;
-      if (spec.trajectory || spec.arrow) {
-        const std::vector<PageMark> cues = pose_cues(r.clip, one.panel, spec);
-        r.page.marks.insert(r.page.marks.end(), cues.begin(), cues.end());
-      }
-      r.page.panels.push_back({one.panel.rect, std::move(one.frame)});
-      r.panels.push_back(std::move(one.panel));
-      break;
-    }
+    case Style::kThumbnail: out = render_picture_page(in, r.clip, request, r.plan); break;
   }
+  r.key_poses = std::move(out.key_poses);
+  r.decisions = std::move(out.decisions);
+  r.layout = out.layout;
+  r.segments = std::move(out.segments);
+  r.panels = std::move(out.panels);
+  r.page = std::move(out.page);
+  r.stats = out.stats;
   r.report = page_report(r.page, r.panels);
   return r;
 }

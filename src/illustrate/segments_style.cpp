@@ -42,25 +42,25 @@ void to_file_frames(int first, double frame_time, PanelResult* panel, Frame* fra
 
 }  // namespace
 
-void render_segments(const StyleInputs& in, const StylePlan& plan, RenderJobResult* r) {
-  const SceneSpec& spec = r->scene;
+StyleResult render_segments(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan) {
+  StyleResult out;
   SegmentationOptions options;
   options.max_segments = plan.max_segments;
-  r->segments = segment_clip(r->clip, options);
-  const int count = static_cast<int>(r->segments.size());
+  out.segments = segment_clip(clip, options);
+  const int count = static_cast<int>(out.segments.size());
   PageTemplate layout = scaled_template(segments_layout(count), plan.page_scale);
-  const double dt = r->clip.motion.frame_time;
+  const double dt = clip.motion.frame_time;
   for (int s = 0; s < count; ++s) {
-    const ClipSegment& seg = r->segments[static_cast<size_t>(s)];
+    const ClipSegment& seg = out.segments[static_cast<size_t>(s)];
     layout.panels[static_cast<size_t>(s)].caption =
         std::to_string(s + 1) + ": " + seconds(seg.first * dt) + "\u2013" + seconds((seg.last + 1) * dt) + " s";
   }
   layout.panels.back().caption = "the path from above";
   const PagePlacement placement = place_page(layout, plan.width, plan.height);
-  r->page.width = plan.width;
-  r->page.height = plan.height;
-  r->page.background = plan.background;
-  r->page.alpha = spec.image.alpha;
+  out.page.width = plan.width;
+  out.page.height = plan.height;
+  out.page.background = plan.background;
+  out.page.alpha = request.look.alpha;
 
   std::int64_t pixels = 0;
   for (int s = 0; s < count; ++s)
@@ -69,22 +69,22 @@ void render_segments(const StyleInputs& in, const StylePlan& plan, RenderJobResu
   std::vector<Eigen::Vector3f> whole;
   std::vector<size_t> starts;
   for (int s = 0; s < count; ++s) {
-    const ClipSegment& seg = r->segments[static_cast<size_t>(s)];
+    const ClipSegment& seg = out.segments[static_cast<size_t>(s)];
     const PanelPlace& place = placement.panels[static_cast<size_t>(s)];
     const PageRect rect{place.image.x, place.image.y, place.image.width, place.image.height};
-    const Clip part = sub_clip(r->clip, seg.first, seg.last);
-    SceneSpec view = spec;
+    const Clip part = sub_clip(clip, seg.first, seg.last);
+    StyleRequest view = request;
     view.trajectory = true;  // frames the path drawn below
-    view.selection.priors.clear();
-    for (int f : spec.selection.priors)
-      if (f >= seg.first && f <= seg.last) view.selection.priors.push_back(f - seg.first);
+    view.selection.prior_frames.clear();
+    for (int f : request.selection.prior_frames)
+      if (f >= seg.first && f <= seg.last) view.selection.prior_frames.push_back(f - seg.first);
     StylePlan strobe = plan;
     strobe.style = Style::kStrobe;
     strobe.poses = std::min(plan.poses, part.motion.frame_count);
     strobe.width = rect.width;
     strobe.height = rect.height;
     OnePicture one = render_one_picture(in, part, view, strobe);
-    r->stats += one.stats;
+    out.stats += one.stats;
     one.panel.rect = rect;
 
     // The part's path in front of its figures: its number at the start, the next one's at the
@@ -110,29 +110,30 @@ void render_segments(const StyleInputs& in, const StylePlan& plan, RenderJobResu
     const std::vector<PageMark> cues =
         path_marks(path, track_lead(shown.camera, std::span<const TriangleMesh>(shown.meshes.data(), shown.poses.size())),
                    shown.camera, rect, style);
-    r->page.marks.insert(r->page.marks.end(), cues.begin(), cues.end());
+    out.page.marks.insert(out.page.marks.end(), cues.begin(), cues.end());
 
     to_file_frames(seg.first, dt, &one.panel, &one.frame);
-    r->page.panels.push_back({rect, std::move(one.frame), layout.border.width, layout.border.colour});
-    add_caption(place, {}, layout.caption, &r->page);
-    r->panels.push_back(std::move(one.panel));
+    out.page.panels.push_back({rect, std::move(one.frame), layout.border.width, layout.border.colour});
+    add_caption(place, {}, layout.caption, &out.page);
+    out.panels.push_back(std::move(one.panel));
   }
 
   const PanelPlace& map = placement.panels.back();
   const PageRect rect{map.image.x, map.image.y, map.image.width, map.image.height};
   // At least two body heights across: a path that barely moves is not blown up into a scribble.
   float low = std::numeric_limits<float>::infinity(), high = -low;
-  for (const Eigen::Vector3f& v : r->panels.front().scene.meshes.front().positions) low = std::min(low, v.y()), high = std::max(high, v.y());
+  for (const Eigen::Vector3f& v : out.panels.front().scene.meshes.front().positions) low = std::min(low, v.y()), high = std::max(high, v.y());
   const std::vector<PageMark> marks = overview_marks(whole, starts, rect, 2.0f * (high - low));
-  r->page.marks.insert(r->page.marks.end(), marks.begin(), marks.end());
+  out.page.marks.insert(out.page.marks.end(), marks.begin(), marks.end());
   PageMark frame;
   frame.kind = PageMark::Kind::kLine;
   frame.points = {{rect.x, rect.y}, {rect.x + rect.width, rect.y}, {rect.x + rect.width, rect.y + rect.height},
                   {rect.x, rect.y + rect.height}, {rect.x, rect.y}};
   frame.width = layout.border.width;
   frame.colour = layout.border.colour;
-  r->page.marks.push_back(frame);
-  add_caption(map, {}, layout.caption, &r->page);
+  out.page.marks.push_back(frame);
+  add_caption(map, {}, layout.caption, &out.page);
+  return out;
 }
 
 }  // namespace synopsis

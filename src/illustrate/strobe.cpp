@@ -57,8 +57,7 @@ Eigen::Vector3f light_direction(const Camera& camera, const LightSpec& light) {
 }  // namespace
 
 FramingRequest strobe_framing(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes,
-                              const SceneSpec& scene, float aspect) {
-  const CameraSpec& c = scene.camera;
+                              const CameraSpec& c, float aspect) {
   FramingRequest request;
   for (const TriangleMesh& m : meshes) request.points.insert(request.points.end(), m.positions.begin(), m.positions.end());
   int first = poses.front().frame, last = first;
@@ -107,7 +106,21 @@ std::optional<Camera> fixed_camera(const CameraSpec& c) {
   return perspective_camera(eye, target, up, static_cast<float>(c.fov));
 }
 
-StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
+StrobeLook strobe_look(const SceneSpec& scene) {
+  StrobeLook look;
+  look.camera = scene.camera;
+  look.lights = scene.lights;
+  look.floor = scene.floor.enabled;
+  look.alpha = scene.image.alpha;
+  look.floor_colour = linear_from_srgb(scene.floor.colour.value_or(kFloorColour));
+  look.background = linear_from_srgb(scene.background.value_or(Eigen::Vector3f::Ones()));
+  for (const PropSpec& p : scene.props) look.prop_colours.push_back(linear_from_srgb(p.colour));
+  look.seed = static_cast<std::uint64_t>(scene.image.seed);
+  look.kernels = scene.image.native_kernels ? Kernels::kNative : Kernels::kPortable;
+  return look;
+}
+
+StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const StrobeLook& look,
                          const PictureSettings& picture, const MaterialLibrary& materials, StrobeSetup setup) {
   std::vector<TriangleMesh>& props = setup.props;
   const std::vector<Eigen::Vector3f>& shifts = setup.shifts;
@@ -115,6 +128,7 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
   SYNOPSIS_CHECK(setup.opaque.empty() || setup.opaque.size() == poses.size());
   SYNOPSIS_CHECK(picture.width > 0 && picture.height > 0);
   if (poses.empty()) throw InputError("strobe: no key poses to draw");
+  SYNOPSIS_CHECK(props.size() <= look.prop_colours.size());
   if (poses.size() + props.size() > static_cast<size_t>(kMaxInstances))
     throw InputError("strobe: " + std::to_string(poses.size()) + " poses and " + std::to_string(props.size()) +
                      " props, but a picture holds at most " + std::to_string(kMaxInstances) + " instances");
@@ -134,8 +148,8 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
   const float floor_y = setup.floor_height ? *setup.floor_height : strobe_floor_height(clip, poses, s.meshes);
   for (TriangleMesh& prop : props) s.meshes.push_back(std::move(prop));
   if (setup.camera) s.camera = *setup.camera;
-  else if (const std::optional<Camera> fixed = fixed_camera(scene.camera)) s.camera = *fixed;
-  else s.camera = frame_track(strobe_framing(clip, poses, s.meshes, scene, static_cast<float>(picture.width) / static_cast<float>(picture.height)),
+  else if (const std::optional<Camera> fixed = fixed_camera(look.camera)) s.camera = *fixed;
+  else s.camera = frame_track(strobe_framing(clip, poses, s.meshes, look.camera, static_cast<float>(picture.width) / static_cast<float>(picture.height)),
                                setup.track, floor_y,
                                std::span<const TriangleMesh>(s.meshes.data(), poses.size()));
 
@@ -144,50 +158,49 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
     Instance instance;
     instance.mesh = &s.meshes[i];
     if (i < poses.size()) {
-      const RankLook look = materials.look(poses[i].rank);
-      instance.material = {look.material, look.colour, std::max(0.02f, look.roughness), look.rim, look.outline};
-      instance.opacity = !setup.opaque.empty() && setup.opaque[i] ? 1.0f : std::max(look.opacity, 1e-3f);
-      instance.desaturation = look.desaturation;
+      const RankLook rank = materials.look(poses[i].rank);
+      instance.material = {rank.material, rank.colour, std::max(0.02f, rank.roughness), rank.rim, rank.outline};
+      instance.opacity = !setup.opaque.empty() && setup.opaque[i] ? 1.0f : std::max(rank.opacity, 1e-3f);
+      instance.desaturation = rank.desaturation;
       instance.id = poses[i].frame;
       instance.rank = poses[i].rank;
     } else {
-      const PropSpec& p = scene.props[i - poses.size()];
-      instance.material = {"prop", linear_from_srgb(p.colour), 0.7f, 0.0f, picture.outline ? 1.0f : 0.0f};
+      instance.material = {"prop", look.prop_colours[i - poses.size()], 0.7f, 0.0f, picture.outline ? 1.0f : 0.0f};
       instance.id = -1;
       instance.rank = 0;
     }
     w.instances.push_back(instance);
   }
-  w.floor.enabled = scene.floor.enabled;
-  w.floor.shadow_catcher = scene.image.alpha;  // on a transparent background only the shadows show
+  w.floor.enabled = look.floor;
+  w.floor.shadow_catcher = look.alpha;  // on a transparent background only the shadows show
   w.floor.height = floor_y;
-  w.floor.colour = linear_from_srgb(scene.floor.colour.value_or(kFloorColour));
-  w.background = linear_from_srgb(scene.background.value_or(Eigen::Vector3f::Ones()));
-  w.key.direction = light_direction(s.camera, scene.lights.key);
-  w.key.colour = Eigen::Vector3f::Constant(static_cast<float>(scene.lights.key.intensity));
-  w.key.angular_radius = static_cast<float>(scene.lights.key.size / 2.0);
+  w.floor.colour = look.floor_colour;
+  w.background = look.background;
+  w.key.direction = light_direction(s.camera, look.lights.key);
+  w.key.colour = Eigen::Vector3f::Constant(static_cast<float>(look.lights.key.intensity));
+  w.key.angular_radius = static_cast<float>(look.lights.key.size / 2.0);
   w.key.shadows = true;
-  w.fill.direction = light_direction(s.camera, scene.lights.fill);
-  w.fill.colour = Eigen::Vector3f::Constant(static_cast<float>(scene.lights.fill.intensity));
-  w.fill.angular_radius = static_cast<float>(scene.lights.fill.size / 2.0);
+  w.fill.direction = light_direction(s.camera, look.lights.fill);
+  w.fill.colour = Eigen::Vector3f::Constant(static_cast<float>(look.lights.fill.intensity));
+  w.fill.angular_radius = static_cast<float>(look.lights.fill.size / 2.0);
   w.fill.shadows = false;
-  w.ambient.sky *= static_cast<float>(scene.lights.sky);
-  w.ambient.ground *= static_cast<float>(scene.lights.sky);
+  w.ambient.sky *= static_cast<float>(look.lights.sky);
+  w.ambient.ground *= static_cast<float>(look.lights.sky);
 
   s.options.width = picture.width;
   s.options.height = picture.height;
   s.options.spp = picture.spp;
-  s.options.seed = static_cast<std::uint64_t>(scene.image.seed);
+  s.options.seed = look.seed;
   s.options.outline = picture.outline;
-  s.options.kernels = scene.image.native_kernels ? Kernels::kNative : Kernels::kPortable;
+  s.options.kernels = look.kernels;
   return s;
 }
 
-RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
+RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const StrobeLook& look,
                              const PictureSettings& picture, const MaterialLibrary& materials, StrobeSetup setup,
                              const std::function<void(int)>& on_tile) {
   RenderedStrobe r;
-  r.scene = build_strobe(clip, poses, rig, scene, picture, materials, std::move(setup));
+  r.scene = build_strobe(clip, poses, rig, look, picture, materials, std::move(setup));
   r.scene.options.on_tile = on_tile;
   r.frame = render(r.scene.world, r.scene.camera, r.scene.options);
   r.report = measure_strobe(r.scene, r.frame);

@@ -18,6 +18,9 @@
 // Reporting (measure_strobe): per pose its bbox, coverage and ellipse, and the overlaps, from the
 // Frame's instance mask (overlap.h), by rank; in the frame's own pixels (panel 0).
 //
+// The scene's part in it is a StrobeLook, translated from the scene once (strobe_look()): the
+// drawing functions never see the whole SceneSpec.
+//
 // Errors: InputError for key poses outside the clip, or more than 64 poses and props together.
 #pragma once
 
@@ -36,6 +39,21 @@
 #include "scene/scene_file.h"
 
 namespace synopsis {
+
+// What a strobe takes from the scene: the camera rule, lights, floor, background, the props'
+// colours and the sampling seed and kernels. Colours are linear.
+struct StrobeLook {
+  CameraSpec camera;  // a fixed camera (eye and target), or the automatic camera's settings
+  LightsSpec lights;
+  bool floor = true;
+  bool alpha = false;  // a transparent picture: the floor is a shadow catcher
+  Eigen::Vector3f floor_colour = Eigen::Vector3f::Ones();
+  Eigen::Vector3f background = Eigen::Vector3f::Ones();
+  std::vector<Eigen::Vector3f> prop_colours;  // one per prop of the scene
+  std::uint64_t seed = 1;
+  Kernels kernels = Kernels::kPortable;
+};
+StrobeLook strobe_look(const SceneSpec& scene);
 
 // Move-only: the World's instances point into `meshes`, which a move keeps and a copy would not.
 struct StrobeScene {
@@ -74,7 +92,7 @@ struct StrobeSetup {
                                         // automatic camera frames it too, on the floor in front
 };
 
-StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
+StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const StrobeLook& look,
                          const PictureSettings& picture, const MaterialLibrary& materials, StrobeSetup setup = {});
 
 // The pieces of the rules above, for pictures made of several panels.
@@ -82,9 +100,9 @@ float strobe_floor_height(const Clip& clip, const std::vector<KeyPose>& poses, c
 // The scene's fixed camera, if it gives eye and target.
 std::optional<Camera> fixed_camera(const CameraSpec& camera);
 // The automatic camera's request for `poses` posed as `meshes` (every vertex framed; the root's
-// path over the shown span; the scene's camera settings and the image's aspect, width / height).
+// path over the shown span; the camera settings and the image's aspect, width / height).
 FramingRequest strobe_framing(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes,
-                              const SceneSpec& scene, float aspect);
+                              const CameraSpec& camera, float aspect);
 
 struct PoseReport {
   int panel = 0;  // which panel of the page it is in (0 for one-picture styles)
@@ -117,7 +135,7 @@ struct RenderedStrobe {
   Frame frame;
   StrobeReport report;
 };
-RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const SceneSpec& scene,
+RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const StrobeLook& look,
                              const PictureSettings& picture, const MaterialLibrary& materials, StrobeSetup setup = {},
                              const std::function<void(int)>& on_tile = {});
 

@@ -20,7 +20,7 @@
 
 namespace synopsis {
 
-// What every style needs besides the clip and the scene.
+// What every style needs besides the clip and its request.
 // The final renders' pixels done, for a JobProgress: a style says how many it will render
 // (expect) before it starts; probes are not counted.
 class PixelTally {
@@ -43,8 +43,30 @@ struct StyleInputs {
   const Rig& rig;
   const MaterialLibrary& materials;
   const std::vector<TriangleMesh>& props;
-  const AspectOptions& aspects;
   PixelTally& tally;
+};
+
+// What a style takes from the scene, translated once by run_render_job (style_request()): no
+// style sees the SceneSpec itself.
+struct StyleRequest {
+  StrobeLook look;           // camera rule, lights, floor, background, props' colours, seed
+  KeyPoseOptions selection;  // the scene's method and settings; each style sets its pose count
+  bool trajectory = false;   // the direction cues asked for (cues.h)
+  bool arrow = false;
+  bool outline = true;       // the ink pass
+  bool cues() const { return trajectory || arrow; }
+};
+StyleRequest style_request(const SceneSpec& scene, const AspectOptions& aspects);
+
+// What a style gives back: run_render_job moves it into the RenderJobResult.
+struct StyleResult {
+  KeyPoseResult key_poses;              // every candidate; segments: none
+  std::vector<PoseDecision> decisions;  // strobe and thumbnail only
+  std::optional<ExpandedLayoutReport> layout;  // expanded only
+  std::vector<ClipSegment> segments;    // segments only
+  std::vector<PanelResult> panels;
+  Page page;
+  RenderStats stats;
 };
 
 struct OnePicture {
@@ -57,13 +79,14 @@ struct OnePicture {
 };
 
 // One picture of `plan`'s size; its style one of plain, strobe, expanded, thumbnail.
-OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const SceneSpec& scene, const StylePlan& plan);
+OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan);
+// render_one_picture as a page of one panel, with the cues asked for.
+StyleResult render_picture_page(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan);
 
-// The direction cues the scene asks for (trajectory, arrow), over one picture's poses.
-std::vector<PageMark> pose_cues(const Clip& clip, const PanelResult& panel, const SceneSpec& scene);
+// The direction cues asked for (trajectory, arrow), over one picture's poses.
+std::vector<PageMark> pose_cues(const Clip& clip, const PanelResult& panel, const StyleRequest& request);
 
-// Fill r->page, r->panels, r->stats (and r->key_poses / r->segments); r->clip and r->scene are set.
-void render_pose_panels(const StyleInputs& in, const StylePlan& plan, RenderJobResult* r);
-void render_segments(const StyleInputs& in, const StylePlan& plan, RenderJobResult* r);
+StyleResult render_pose_panels(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan);
+StyleResult render_segments(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan);
 
 }  // namespace synopsis

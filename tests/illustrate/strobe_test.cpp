@@ -12,6 +12,7 @@
 #include "io/frame_file.h"
 #include "rig/mannequin.h"
 #include "test_paths.h"
+#include "util/srgb.h"
 #include "util/error.h"
 #include "util/parallel.h"
 
@@ -40,9 +41,29 @@ SceneSpec small_scene() {
   return s;
 }
 
+TEST(Strobe, TheLookIsTheSceneTranslatedOnceWithLinearColours) {
+  SceneSpec scene = small_scene();
+  scene.background = Eigen::Vector3f(1.0f, 0.5f, 0.0f);
+  scene.floor.enabled = false;
+  scene.props.push_back(PropSpec{});
+  scene.image.seed = 9;
+  scene.image.native_kernels = true;
+  const StrobeLook look = strobe_look(scene);
+  EXPECT_FLOAT_EQ(look.background.x(), 1.0f);
+  EXPECT_NEAR(look.background.y(), 0.2140f, 1e-4);  // sRGB 0.5 decoded
+  EXPECT_FLOAT_EQ(look.background.z(), 0.0f);
+  EXPECT_FALSE(look.floor);
+  EXPECT_NEAR(look.floor_colour.x(), linear_from_srgb(kFloorColour).x(), 1e-7);
+  ASSERT_EQ(look.prop_colours.size(), 1u);
+  EXPECT_NEAR(look.prop_colours[0].x(), linear_from_srgb(PropSpec{}.colour).x(), 1e-7);
+  EXPECT_EQ(look.seed, 9u);
+  EXPECT_EQ(look.kernels, Kernels::kNative);
+  EXPECT_EQ(strobe_look(small_scene()).kernels, Kernels::kPortable);
+}
+
 TEST(Strobe, InstancesFollowTheRankingAndFade) {
   const Rig rig = make_mannequin(hop().skeleton);
-  const StrobeScene s = build_strobe(hop(), some_poses(), rig, small_scene(), kSmall, default_materials());
+  const StrobeScene s = build_strobe(hop(), some_poses(), rig, strobe_look(small_scene()), kSmall, default_materials());
   ASSERT_EQ(s.world.instances.size(), 4u);
   float previous = 2.0f;
   for (size_t i = 0; i < 4; ++i) {
@@ -59,7 +80,7 @@ TEST(Strobe, InstancesFollowTheRankingAndFade) {
 
 TEST(Strobe, TheFloorIsUnderEveryPoseAndTouchesTheLowest) {
   const Rig rig = make_mannequin(hop().skeleton);
-  const StrobeScene s = build_strobe(hop(), some_poses(), rig, small_scene(), kSmall, default_materials());
+  const StrobeScene s = build_strobe(hop(), some_poses(), rig, strobe_look(small_scene()), kSmall, default_materials());
   float lowest = std::numeric_limits<float>::infinity();
   for (const TriangleMesh& m : s.meshes)
     for (const Eigen::Vector3f& p : m.positions) lowest = std::min(lowest, p.y());
@@ -70,7 +91,7 @@ TEST(Strobe, TheFloorIsUnderEveryPoseAndTouchesTheLowest) {
 TEST(Strobe, TheAutomaticCameraSeesEveryVertex) {
   const Rig rig = make_mannequin(hop().skeleton);
   const SceneSpec scene = small_scene();
-  const StrobeScene s = build_strobe(hop(), some_poses(), rig, scene, kSmall, default_materials());
+  const StrobeScene s = build_strobe(hop(), some_poses(), rig, strobe_look(scene), kSmall, default_materials());
   for (const TriangleMesh& m : s.meshes)
     for (const Eigen::Vector3f& p : m.positions) {
       const ImagePoint q = project(s.camera, p, scene.image.width, scene.image.height);
@@ -88,23 +109,23 @@ TEST(Strobe, ASceneCameraOverridesThePlacement) {
   scene.camera.eye = Eigen::Vector3d(10, 20, 300);
   scene.camera.target = Eigen::Vector3d(10, 15, 0);
   scene.camera.fov = 35;
-  const StrobeScene s = build_strobe(hop(), some_poses(), rig, scene, kSmall, default_materials());
+  const StrobeScene s = build_strobe(hop(), some_poses(), rig, strobe_look(scene), kSmall, default_materials());
   EXPECT_TRUE(s.camera.eye.isApprox(Eigen::Vector3f(10, 20, 300)));
   EXPECT_TRUE(s.camera.forward.isApprox(Eigen::Vector3f(0, -5, -300).normalized(), 1e-5f));
   EXPECT_EQ(s.camera.vertical_fov, 35.0f);
   scene.camera.orthographic = true;
   scene.camera.view_height = 40.0;
-  const StrobeScene o = build_strobe(hop(), some_poses(), rig, scene, kSmall, default_materials());
+  const StrobeScene o = build_strobe(hop(), some_poses(), rig, strobe_look(scene), kSmall, default_materials());
   EXPECT_EQ(o.camera.projection, Camera::Projection::kOrthographic);
   EXPECT_EQ(o.camera.view_height, 40.0f);
 }
 
 TEST(Strobe, BadRequestsAreInputErrors) {
   const Rig rig = make_mannequin(hop().skeleton);
-  EXPECT_THROW(build_strobe(hop(), {}, rig, small_scene(), kSmall, default_materials()), InputError);
+  EXPECT_THROW(build_strobe(hop(), {}, rig, strobe_look(small_scene()), kSmall, default_materials()), InputError);
   std::vector<KeyPose> outside = some_poses();
   outside[1].frame = hop().motion.frame_count;
-  EXPECT_THROW(build_strobe(hop(), outside, rig, small_scene(), kSmall, default_materials()), InputError);
+  EXPECT_THROW(build_strobe(hop(), outside, rig, strobe_look(small_scene()), kSmall, default_materials()), InputError);
 }
 
 TEST(Strobe, TheReportMeasuresWhatWasRendered) {
@@ -209,8 +230,8 @@ TEST(Strobe, AnAlphaImageHasAShadowCatcherFloor) {
   SceneSpec scene = small_scene();
   scene.image.alpha = true;
   const Rig rig = make_mannequin(hop().skeleton);
-  EXPECT_TRUE(build_strobe(hop(), some_poses(), rig, scene, kSmall, default_materials()).world.floor.shadow_catcher);
-  EXPECT_FALSE(build_strobe(hop(), some_poses(), rig, small_scene(), kSmall, default_materials()).world.floor.shadow_catcher);
+  EXPECT_TRUE(build_strobe(hop(), some_poses(), rig, strobe_look(scene), kSmall, default_materials()).world.floor.shadow_catcher);
+  EXPECT_FALSE(build_strobe(hop(), some_poses(), rig, strobe_look(small_scene()), kSmall, default_materials()).world.floor.shadow_catcher);
 }
 
 }  // namespace
