@@ -9,6 +9,7 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <tuple>
 
 #include "cli/clip_options.h"
 #include "cli/commands.h"
@@ -49,11 +50,9 @@ SceneSpec scene_of(const RenderCommand& cmd) {
   if (!cmd.style.empty()) s = with_style(std::move(s), *find_style(cmd.style));
   if (cmd.poses) s.selection.poses = *cmd.poses;
   // One side given on the command line keeps the scene's proportions.
-  if (cmd.width.has_value() != cmd.height.has_value() && s.image.width > 0 && s.image.height > 0) {
-    const int side = int_limit(Limit::kImageSide);
-    if (cmd.width) s.image.height = std::clamp(static_cast<int>(std::lround(1.0 * s.image.height * *cmd.width / s.image.width)), 8, side);
-    else s.image.width = std::clamp(static_cast<int>(std::lround(1.0 * s.image.width * *cmd.height / s.image.height)), 8, side);
-  }
+  if (cmd.width.has_value() != cmd.height.has_value() && s.image.width > 0 && s.image.height > 0)
+    std::tie(s.image.width, s.image.height) =
+        keep_proportions(cmd.width.value_or(0), cmd.height.value_or(0), {s.image.width, s.image.height});
   if (cmd.width) s.image.width = *cmd.width;
   if (cmd.height) s.image.height = *cmd.height;
   if (!cmd.layout.empty()) s.layout = cmd.layout;

@@ -45,11 +45,8 @@ void refuse_unused(const SceneSpec& s) {
 
 // The size a scene asks for: both sides, or one side and the style's proportions, else `own`.
 std::pair<int, int> picture_size(const SceneSpec& s, std::pair<int, int> own) {
-  const int w = s.image.width, h = s.image.height, side = int_limit(Limit::kImageSide);
-  if (w > 0 && h > 0) return {w, h};
-  if (w > 0) return {w, std::clamp(static_cast<int>(std::lround(static_cast<double>(w) * own.second / own.first)), 8, side)};
-  if (h > 0) return {std::clamp(static_cast<int>(std::lround(static_cast<double>(h) * own.first / own.second)), 8, side), h};
-  return own;
+  if (s.image.width <= 0 && s.image.height <= 0) return own;
+  return keep_proportions(s.image.width, s.image.height, own);
 }
 
 // How many poses a style with a fixed count shows, or the refusal of another count.

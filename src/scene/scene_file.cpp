@@ -1,6 +1,7 @@
 #include "scene/scene_file.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "util/text_scanner.h"
@@ -173,6 +174,16 @@ SceneSpec with_style(SceneSpec s, Style style) {
   s.layout.reset();
   s.max_segments.reset();
   return s;
+}
+
+std::pair<int, int> keep_proportions(int width, int height, std::pair<int, int> proportion) {
+  const int side = int_limit(Limit::kImageSide);
+  const auto other = [&](int given, int from, int to) {
+    return std::clamp(static_cast<int>(std::lround(static_cast<double>(given) * to / from)), 8, side);
+  };
+  if (width > 0 && height <= 0) return {width, other(width, proportion.first, proportion.second)};
+  if (height > 0 && width <= 0) return {other(height, proportion.second, proportion.first), height};
+  return {width, height};
 }
 
 SceneSpec read_scene_file(const std::string& path) { return parse_scene(path, read_text_file(path, Limit::kSettingsBytes)); }

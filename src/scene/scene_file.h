@@ -62,6 +62,7 @@
 #include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scene/style.h"
@@ -129,6 +130,11 @@ struct ImageSpecification {
   bool alpha = false;
   bool native_kernels = false;  // Embree's widest kernels instead of the portable ones
 };
+
+// A picture's size when one side is given (0 = not given) and the other keeps the proportions of
+// a `proportion` = (width, height) picture: rounded, and at least 8 and at most the image side
+// limit (util/limits.h). Both sides given, or neither, are returned as they are.
+std::pair<int, int> keep_proportions(int width, int height, std::pair<int, int> proportion);
 
 struct SceneSpec {
   std::string file;  // the scene file itself; empty for the defaults

@@ -166,3 +166,18 @@ TEST(SceneFile, AMissingFileIsAnInputError) { EXPECT_THROW(read_scene_file("/non
 
 }  // namespace
 }  // namespace synopsis
+
+namespace synopsis {
+namespace {
+
+TEST(KeepProportions, TheMissingSideFollowsTheProportionRoundedAndClamped) {
+  EXPECT_EQ(keep_proportions(640, 0, {1280, 720}), std::make_pair(640, 360));
+  EXPECT_EQ(keep_proportions(0, 100, {1280, 720}), std::make_pair(178, 100));  // 177.8 rounds up
+  EXPECT_EQ(keep_proportions(10, 0, {1280, 72}), std::make_pair(10, 8));       // never below 8
+  EXPECT_EQ(keep_proportions(16384, 0, {1, 4}).second, 16384);                  // nor over the limit
+  EXPECT_EQ(keep_proportions(300, 200, {1280, 720}), std::make_pair(300, 200));  // both given
+  EXPECT_EQ(keep_proportions(0, 0, {1280, 720}), std::make_pair(0, 0));
+}
+
+}  // namespace
+}  // namespace synopsis
