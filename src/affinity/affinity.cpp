@@ -216,7 +216,7 @@ Eigen::MatrixXf affinity_matrix(const Aspect& aspect, const AffinityOptions& opt
 std::array<Eigen::MatrixXf, kAspectCount> affinity_matrices(const Aspects& aspects, const AffinityOptions& options) {
   std::array<Eigen::MatrixXf, kAspectCount> out;
   for (AspectKind kind : kAllAspects) {
-    SYNOPSIS_CHECK(aspects[kind].features.rows() == aspects.frame_count());
+    SYNOPSIS_CHECK_EQ(aspects[kind].features.rows(), aspects.frame_count());
     out[static_cast<size_t>(kind)] = affinity_matrix(aspects[kind], options);
   }
   return out;

@@ -42,7 +42,7 @@ void check_dims(int dims, int points) {
 }
 
 void check_dissimilarity(const Eigen::MatrixXf& m, const std::string& name) {
-  SYNOPSIS_CHECK(m.rows() == m.cols());
+  SYNOPSIS_CHECK_EQ(m.rows(), m.cols());
   const int n = static_cast<int>(m.rows());
   // Columns in parallel; each records its first fault (row i, or -1), so the message names the
   // same pair whatever the thread count.

@@ -87,10 +87,11 @@ std::size_t isotonic_regression(std::span<const double> y, std::span<const doubl
   const std::size_t n = y.size();
   SYNOPSIS_CHECK(out.empty() || out.size() == n);
   SYNOPSIS_CHECK(weights.empty() || weights.size() == n);
-  SYNOPSIS_CHECK(std::all_of(weights.begin(), weights.end(), [](double w) { return w > 0.0; }));
+  // O(n) each, and this runs once per SMACOF iteration: debug builds only.
+  SYNOPSIS_DCHECK(std::all_of(weights.begin(), weights.end(), [](double w) { return w > 0.0; }));
   // `previous`: ends of non-empty pools, increasing, the last at n.
   SYNOPSIS_CHECK(previous.empty() || (previous.front() > 0 && previous.back() == n));
-  SYNOPSIS_CHECK(std::adjacent_find(previous.begin(), previous.end(), std::greater_equal<>()) == previous.end());
+  SYNOPSIS_DCHECK(std::adjacent_find(previous.begin(), previous.end(), std::greater_equal<>()) == previous.end());
   std::vector<IsotonicPool> own;
   if (pools.size() < n) {
     SYNOPSIS_CHECK(pools.empty());

@@ -295,7 +295,7 @@ void sgd_epoch(const SparseProblem& problem, const std::vector<float>& target, d
 
 SparseProblem sparse_problem(std::span<const AspectDistance> aspects, int dims, const ScalableOptions& options,
                              std::uint64_t seed, bool ordinal) {
-  SYNOPSIS_CHECK(aspects.size() == K);
+  SYNOPSIS_CHECK_EQ(aspects.size(), K);
   SYNOPSIS_CHECK(options.partners >= 1 && options.neighbours >= 0 && options.landmarks >= 1 && options.epochs >= 0);
   const int n = aspects[0].frame_count();
   for (const AspectDistance& a : aspects) SYNOPSIS_CHECK(a.frame_count() == n);

@@ -577,7 +577,7 @@ SmacofResult smacof(std::span<const Eigen::MatrixXf> dissimilarities, const Eige
   if (weights.size() > 0) {
     SYNOPSIS_CHECK(weights.rows() == n && weights.cols() == n);
     SYNOPSIS_CHECK(weights.allFinite() && (weights.array() >= 0.0f).all());
-    SYNOPSIS_CHECK(weights == weights.transpose());
+    SYNOPSIS_CHECK_EQ(weights, weights.transpose());
   }
   Smacof problem(dissimilarities, weights, static_cast<int>(initial.cols()), options.metric);
   return problem.run(initial, options);

@@ -15,7 +15,7 @@ StackedFeatures stacked_features(const Aspects& aspects) {
   Eigen::Index total = 0;
   for (AspectKind kind : kAllAspects) {
     const auto k = static_cast<size_t>(kind);
-    SYNOPSIS_CHECK(aspects[kind].features.rows() == n);
+    SYNOPSIS_CHECK_EQ(aspects[kind].features.rows(), n);
     parts[k] = AspectDistance(aspects[kind]).features();
     // Columns are centred, so the squared norm over N is the total variance.
     out.rms[k] = n > 1 ? std::sqrt(2.0 * parts[k].squaredNorm() / (n - 1.0)) : 0.0;
@@ -36,7 +36,7 @@ PrincipalComponents principal_components(const Eigen::MatrixXd& x, int dims) {
   SYNOPSIS_CHECK(dims >= 1 && dims <= x.cols() && x.rows() > 0);
   const Eigen::MatrixXd covariance = x.transpose() * x / static_cast<double>(x.rows());
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(covariance);
-  SYNOPSIS_CHECK(solver.info() == Eigen::Success);
+  SYNOPSIS_CHECK_EQ(solver.info(), Eigen::Success);
   // The solver sorts ascending; components are wanted largest first.
   PrincipalComponents out;
   out.variances = solver.eigenvalues().reverse().cwiseMax(0.0);

@@ -415,7 +415,7 @@ void check_inputs(const SelectionPlot& plot) {
   SYNOPSIS_CHECK(n > 0);
   const auto in_time_line = [n](int p) { return p >= 0 && static_cast<size_t>(p) < n; };
   for (const SelectionPlotRow& row : plot.rows) {
-    SYNOPSIS_CHECK(row.r.size() == n);
+    SYNOPSIS_CHECK_EQ(row.r.size(), n);
     SYNOPSIS_CHECK(std::all_of(row.r.begin(), row.r.end(), [](double r) { return std::isfinite(r) && r >= 0.0; }));
     SYNOPSIS_CHECK(std::all_of(row.picks.begin(), row.picks.end(), in_time_line));
     SYNOPSIS_CHECK(!row.stress || std::isfinite(*row.stress));

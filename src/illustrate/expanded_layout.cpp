@@ -125,32 +125,19 @@ void check_offsets(const std::vector<PoseEllipse>& ellipses, const std::vector<V
     if (!o.allFinite()) throw InputError("expanded layout: an offset is not finite");
 }
 
+// The options come from synopsis itself (no file or flag sets them): a bad one is a bug.
 void check_options(const LayoutOptions& o) {
-  const auto non_negative = [](double v, const char* name) {
-    if (!std::isfinite(v) || v < 0)
-      throw InputError(std::string("expanded layout: ") + name + " must be finite and >= 0");
-  };
-  const auto positive = [](double v, const char* name) {
-    if (!std::isfinite(v) || !(v > 0)) throw InputError(std::string("expanded layout: ") + name + " must be finite and > 0");
-  };
-  non_negative(o.orientation_weight, "orientation_weight");
-  non_negative(o.repulsion_weight, "repulsion_weight");
-  non_negative(o.distance_weight, "distance_weight");
-  non_negative(o.occlusion_weight, "occlusion_weight");
-  non_negative(o.anchor_weight, "anchor_weight");
-  non_negative(o.gap, "gap");
-  non_negative(o.gap_slack, "gap_slack");
-  positive(o.repulsion_range, "repulsion_range");
-  positive(o.step, "step");
-  positive(o.start_temperature, "start_temperature");
-  positive(o.end_temperature, "end_temperature");
-  if (o.iterations < 1) throw InputError("expanded layout: iterations must be >= 1");
-  if (o.end_temperature > o.start_temperature)
-    throw InputError("expanded layout: end_temperature must not exceed start_temperature");
+  for (const double v : {o.orientation_weight, o.repulsion_weight, o.distance_weight, o.occlusion_weight,
+                         o.anchor_weight, o.gap, o.gap_slack})
+    SYNOPSIS_CHECK(std::isfinite(v) && v >= 0);
+  for (const double v : {o.repulsion_range, o.step, o.start_temperature, o.end_temperature})
+    SYNOPSIS_CHECK(std::isfinite(v) && v > 0);
+  SYNOPSIS_CHECK(o.iterations >= 1);
+  SYNOPSIS_CHECK(o.end_temperature <= o.start_temperature);
   if (o.canvas) {
     const std::array<double, 4>& c = *o.canvas;
-    if (!std::all_of(c.begin(), c.end(), [](double v) { return std::isfinite(v); }) || !(c[2] > c[0]) || !(c[3] > c[1]))
-      throw InputError("expanded layout: the canvas must be finite with x1 > x0 and y1 > y0");
+    SYNOPSIS_CHECK(std::all_of(c.begin(), c.end(), [](double v) { return std::isfinite(v); }));
+    SYNOPSIS_CHECK(c[2] > c[0] && c[3] > c[1]);
   }
 }
 

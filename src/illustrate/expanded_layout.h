@@ -74,7 +74,8 @@
 // n of them. O(208 n^2).
 //
 // Errors (InputError): no ellipses; a centre, axis or angle that is not finite, or an axis <= 0;
-// offsets not one per ellipse or not finite; a weight, gap or gap_slack not finite and >= 0;
+// offsets not one per ellipse or not finite. The options are synopsis's own (no file or flag sets
+// them), so a bad one fails SYNOPSIS_CHECK: a weight, gap or gap_slack not finite and >= 0;
 // repulsion_range or step not finite and > 0; iterations < 1; temperatures not finite and > 0,
 // or end_temperature > start_temperature; a canvas not finite with x1 > x0 and y1 > y0.
 //

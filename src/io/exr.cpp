@@ -21,7 +21,7 @@ void write_exr(const std::filesystem::path& path, const FloatImage& image) {
   const size_t pixels = static_cast<size_t>(image.width) * static_cast<size_t>(image.height);
   std::set<std::string> names;
   for (const ImageChannel& c : image.channels) {
-    SYNOPSIS_CHECK(c.values.size() == pixels);
+    SYNOPSIS_CHECK_EQ(c.values.size(), pixels);
     SYNOPSIS_CHECK(names.insert(c.name).second);
   }
   const int n = static_cast<int>(image.channels.size());

@@ -81,7 +81,7 @@ std::array<float, 4> page_pixel(const Frame& frame, size_t i, bool alpha, const 
 Surface panel_image(const PagePanel& panel, bool alpha, const Eigen::Vector3f& background) {
   const Frame& f = panel.frame;
   Surface image(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, f.width, f.height));
-  SYNOPSIS_CHECK(cairo_surface_status(image.get()) == CAIRO_STATUS_SUCCESS);
+  SYNOPSIS_CHECK_EQ(cairo_surface_status(image.get()), CAIRO_STATUS_SUCCESS);
   cairo_surface_flush(image.get());
   unsigned char* data = cairo_image_surface_get_data(image.get());
   const int stride = cairo_image_surface_get_stride(image.get());
@@ -222,14 +222,14 @@ void draw_overlay(cairo_t* cr, const Page& page) {
   for (const PagePanel& panel : page.panels) draw_border(cr, panel);
   for (const PageMark& mark : page.marks) draw_mark(cr, mark);
   for (const PageText& text : page.texts) draw_text(cr, text);
-  SYNOPSIS_CHECK(cairo_status(cr) == CAIRO_STATUS_SUCCESS);
+  SYNOPSIS_CHECK_EQ(cairo_status(cr), CAIRO_STATUS_SUCCESS);
 }
 
 // ---- Raster
 
 void composite_overlay(Frame& out, const Page& page) {
   const Surface overlay(cairo_image_surface_create(CAIRO_FORMAT_ARGB32, page.width, page.height));
-  SYNOPSIS_CHECK(cairo_surface_status(overlay.get()) == CAIRO_STATUS_SUCCESS);
+  SYNOPSIS_CHECK_EQ(cairo_surface_status(overlay.get()), CAIRO_STATUS_SUCCESS);
   {
     const Context cr = figure::canvas(overlay.get());  // a new image surface is transparent
     draw_overlay(cr.get(), page);
@@ -330,7 +330,7 @@ std::string vector_page(const Page& page, const ImageMetadata& metadata, bool pd
   std::vector<Surface> images;
   const Surface surface(pdf ? cairo_pdf_surface_create_for_stream(append, &bytes, page.width, page.height)
                             : cairo_svg_surface_create_for_stream(append, &bytes, page.width, page.height));
-  SYNOPSIS_CHECK(cairo_surface_status(surface.get()) == CAIRO_STATUS_SUCCESS);
+  SYNOPSIS_CHECK_EQ(cairo_surface_status(surface.get()), CAIRO_STATUS_SUCCESS);
   if (pdf) {
     cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATOR, "synopsis " SYNOPSIS_VERSION);
     cairo_pdf_surface_set_metadata(surface.get(), CAIRO_PDF_METADATA_CREATE_DATE, kPdfDate);
@@ -355,7 +355,7 @@ std::string vector_page(const Page& page, const ImageMetadata& metadata, bool pd
     draw_overlay(cr.get(), page);
   }
   cairo_surface_finish(surface.get());
-  SYNOPSIS_CHECK(cairo_surface_status(surface.get()) == CAIRO_STATUS_SUCCESS);
+  SYNOPSIS_CHECK_EQ(cairo_surface_status(surface.get()), CAIRO_STATUS_SUCCESS);
   if (pdf) return bytes;
   return with_svg_title(renumber_svg_surfaces(bytes), title);
 }

@@ -9,7 +9,7 @@
 namespace synopsis {
 
 void forward_kinematics(const Skeleton& skeleton, const Motion& motion, int frame, WorldPose* pose) {
-  SYNOPSIS_CHECK(skeleton.joint_count() == motion.joint_count);
+  SYNOPSIS_CHECK_EQ(skeleton.joint_count(), motion.joint_count);
   SYNOPSIS_CHECK(frame >= 0 && frame < motion.frame_count);
   const int n = skeleton.joint_count();
   pose->positions.resize(n);

@@ -29,7 +29,7 @@ std::optional<Eigen::Matrix3d> wahba(const std::vector<Eigen::Vector3d>& a, cons
 std::vector<Eigen::Quaterniond> fit_rotations(const Skeleton& skeleton, const PoseTargets& targets) {
   const int n = skeleton.joint_count();
   SYNOPSIS_CHECK(static_cast<int>(targets.joints.size()) == n);
-  SYNOPSIS_CHECK(targets.end_sites.size() == skeleton.end_sites.size());
+  SYNOPSIS_CHECK_EQ(targets.end_sites.size(), skeleton.end_sites.size());
   const double size = skeleton_size(skeleton);
   const std::vector<Bone> bones = skeleton_bones(skeleton, rest_pose(skeleton));
 

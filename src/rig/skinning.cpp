@@ -14,7 +14,7 @@ namespace {
 
 std::vector<DualQuaternion> skin_transforms(const Rig& rig, const WorldPose& pose) {
   SYNOPSIS_CHECK(static_cast<int>(pose.positions.size()) == rig.joint_count());
-  SYNOPSIS_CHECK(pose.orientations.size() == pose.positions.size());
+  SYNOPSIS_CHECK_EQ(pose.orientations.size(), pose.positions.size());
   std::vector<DualQuaternion> out(rig.inverse_bind.size());
   for (size_t j = 0; j < out.size(); ++j) {
     const InverseBind& b = rig.inverse_bind[j];
@@ -49,7 +49,7 @@ void normals_range(const VertexFans& fans, int begin, int end, TriangleMesh* out
 }
 
 void prepare(const Rig& rig, TriangleMesh* out) {
-  SYNOPSIS_CHECK(rig.influences.size() == rig.bind_mesh.positions.size());
+  SYNOPSIS_CHECK_EQ(rig.influences.size(), rig.bind_mesh.positions.size());
   out->positions.resize(rig.bind_mesh.positions.size());
   out->normals.resize(rig.bind_mesh.positions.size());
   out->triangles = rig.bind_mesh.triangles;

@@ -7,9 +7,12 @@
 // joint name with a newline) show as '?', and a longer message is cut with "...".
 //
 // SYNOPSIS_CHECK: an internal invariant. Failing one is a bug in synopsis, never the user's fault; it
-// throws InternalError, which the front turns into exit code 1.
+// throws InternalError, which the front turns into exit code 1. SYNOPSIS_CHECK_EQ(a, b) says both
+// values when it fails. SYNOPSIS_DCHECK is a check compiled only without NDEBUG (the Debug and
+// sanitizer builds): for invariants that cost O(n) inside loops the release build runs often.
 #pragma once
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -55,9 +58,33 @@ namespace synopsis::detail {
   s.append(1, ':').append(std::to_string(line)).append(": check failed: ").append(condition);
   throw InternalError(s);
 }
+template <typename A, typename B>
+[[noreturn]] void check_eq_failed(const char* file, int line, const char* a_text, const char* b_text, const A& a,
+                                  const B& b) {
+  std::ostringstream s;
+  s << a_text << " == " << b_text << " (" << a << " vs " << b << ")";
+  check_failed(file, line, s.str().c_str());
+}
 }  // namespace synopsis::detail
 
 #define SYNOPSIS_CHECK(cond) \
   do {                       \
     if (!(cond)) ::synopsis::detail::check_failed(__FILE__, __LINE__, #cond); \
   } while (0)
+
+#define SYNOPSIS_CHECK_EQ(a, b)                                                          \
+  do {                                                                                   \
+    const auto& synopsis_check_a_ = (a);                                                 \
+    const auto& synopsis_check_b_ = (b);                                                 \
+    if (!(synopsis_check_a_ == synopsis_check_b_))                                       \
+      ::synopsis::detail::check_eq_failed(__FILE__, __LINE__, #a, #b, synopsis_check_a_, \
+                                          synopsis_check_b_);                            \
+  } while (0)
+
+#ifdef NDEBUG
+#define SYNOPSIS_DCHECK(cond) \
+  do {                        \
+  } while (0)
+#else
+#define SYNOPSIS_DCHECK(cond) SYNOPSIS_CHECK(cond)
+#endif

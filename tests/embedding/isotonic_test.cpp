@@ -147,13 +147,16 @@ TEST(Isotonic, RejectsBadArguments) {
   std::vector<double> y{1, 2, 3}, out(3), short_out(2);
   EXPECT_THROW(isotonic_regression(y, {}, short_out), InternalError);
   EXPECT_THROW(isotonic_regression(y, std::vector<double>{1, 1}, out), InternalError);
-  EXPECT_THROW(isotonic_regression(y, std::vector<double>{1, 0, 1}, out), InternalError);
   std::vector<IsotonicPool> too_few(2);
   EXPECT_THROW(isotonic_regression(y, {}, out, too_few), InternalError);
   // Earlier pools must end increasing, at n.
   EXPECT_THROW(isotonic_regression(y, {}, out, {}, std::vector<std::uint32_t>{1, 2}), InternalError);
-  EXPECT_THROW(isotonic_regression(y, {}, out, {}, std::vector<std::uint32_t>{2, 2, 3}), InternalError);
   EXPECT_THROW(isotonic_regression(y, {}, out, {}, std::vector<std::uint32_t>{0, 3}), InternalError);
+  // The O(n) checks are debug-only (the sanitizer build runs them).
+#ifndef NDEBUG
+  EXPECT_THROW(isotonic_regression(y, std::vector<double>{1, 0, 1}, out), InternalError);
+  EXPECT_THROW(isotonic_regression(y, {}, out, {}, std::vector<std::uint32_t>{2, 2, 3}), InternalError);
+#endif
 }
 
 }  // namespace

@@ -247,12 +247,12 @@ TEST(ExpandedLayout, IsDeterministicPerSeed) {
   EXPECT_LT(c.overlap_after, 0.3 * c.overlap_before);
 }
 
-TEST(ExpandedLayout, RejectsBadInput) {
+TEST(ExpandedLayout, RejectsBadInputAndFailsItsChecksOnBadOptions) {
   const std::vector<PoseEllipse> e = {circle(0, 0, 5), circle(10, 0, 5)};
-  const auto bad = [&](auto change) {
+  const auto bad = [&](auto change) {  // options no user sets: a bug, not an input error
     LayoutOptions o;
     change(o);
-    EXPECT_THROW(expand_layout(e, o), InputError);
+    EXPECT_THROW(expand_layout(e, o), InternalError);
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
   bad([](LayoutOptions& o) { o.iterations = 0; });

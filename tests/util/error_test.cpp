@@ -21,3 +21,31 @@ TEST(InputErrorMessage, IsAlwaysOneShortLine) {
 
 }  // namespace
 }  // namespace synopsis
+
+namespace synopsis {
+namespace {
+
+TEST(Checks, CheckEqSaysBothValues) {
+  const int joints = 3;
+  const size_t positions = 4;
+  try {
+    SYNOPSIS_CHECK_EQ(static_cast<size_t>(joints), positions);
+    FAIL() << "no throw";
+  } catch (const InternalError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("error_test.cpp:"), std::string::npos) << what;
+    EXPECT_NE(what.find("static_cast<size_t>(joints) == positions (3 vs 4)"), std::string::npos) << what;
+  }
+  EXPECT_NO_THROW(SYNOPSIS_CHECK_EQ(joints + 1, 4));
+}
+
+TEST(Checks, DebugChecksRunOnlyWithoutNdebug) {
+#ifdef NDEBUG
+  EXPECT_NO_THROW(SYNOPSIS_DCHECK(false));
+#else
+  EXPECT_THROW(SYNOPSIS_DCHECK(false), InternalError);
+#endif
+}
+
+}  // namespace
+}  // namespace synopsis
