@@ -8,6 +8,7 @@
 
 #include "embedding/dimension.h"
 #include "motion/clip.h"
+#include "embedding/shape_error.h"
 #include "test_paths.h"
 #include "util/error.h"
 #include "util/parallel.h"
@@ -43,17 +44,7 @@ Eigen::MatrixXd curve(int n) {
   return x;
 }
 
-// sqrt(sum (s e - d)^2 / sum d^2) over all pairs at the best scale s: 0 when `points` is
-// `truth` up to a rigid motion and a scale (embed() normalises the matrices).
-double shape_error(const Eigen::MatrixXd& points, const Eigen::MatrixXd& truth) {
-  double ee = 0.0, ed = 0.0, dd = 0.0;
-  for (Eigen::Index i = 0; i < truth.rows(); ++i)
-    for (Eigen::Index j = 0; j < i; ++j) {
-      const double e = (points.row(i) - points.row(j)).norm(), d = (truth.row(i) - truth.row(j)).norm();
-      ee += e * e, ed += e * d, dd += d * d;
-    }
-  return std::sqrt(std::max(0.0, 1.0 - ed * ed / (ee * dd)));
-}
+using testing::shape_error;
 
 Embedding embed_with(const Aspects& aspects, EmbeddingMethod method, int dims = 0) {
   EmbeddingOptions options;

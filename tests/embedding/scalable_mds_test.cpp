@@ -10,6 +10,7 @@
 
 #include "embedding/embedding.h"
 #include "motion/clip.h"
+#include "embedding/shape_error.h"
 #include "test_paths.h"
 #include "util/parallel.h"
 
@@ -48,16 +49,7 @@ std::vector<AspectDistance> distances_of(const Aspects& aspects) {
   return out;
 }
 
-// As in embedding_test.cpp: 0 when `points` is `truth` up to a rigid motion and a scale.
-double shape_error(const Eigen::MatrixXd& points, const Eigen::MatrixXd& truth) {
-  double ee = 0.0, ed = 0.0, dd = 0.0;
-  for (Eigen::Index i = 0; i < truth.rows(); ++i)
-    for (Eigen::Index j = 0; j < i; ++j) {
-      const double e = (points.row(i) - points.row(j)).norm(), d = (truth.row(i) - truth.row(j)).norm();
-      ee += e * e, ed += e * d, dd += d * d;
-    }
-  return std::sqrt(std::max(0.0, 1.0 - ed * ed / (ee * dd)));
-}
+using testing::shape_error;
 
 TEST(SparseProblem, PairsAreRandomPartnersAndTemporalNeighbours) {
   const int n = 300;
