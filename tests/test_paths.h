@@ -10,14 +10,17 @@
 
 namespace synopsis::testing {
 
-inline std::string source_path(const std::string& relative) { return std::string(SYNOPSIS_SOURCE_DIR) + "/" + relative; }
+inline std::string source_path(const std::string& relative) {
+  return std::string(SYNOPSIS_SOURCE_DIR) + "/" + relative;
+}
 
 // The bundled CMU test clips, tests/data/mocap (SOURCES.md there says where each came from).
 inline std::string test_mocap(const std::string& name) { return source_path("tests/data/mocap/" + name); }
 
 // A fresh, empty folder for a test's output files; unique per process, so tests can run in parallel.
 inline std::filesystem::path scratch_dir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("synopsis_test_" + name + "_" + std::to_string(getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("synopsis_test_" + name + "_" + std::to_string(getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -6,6 +6,8 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace synopsis;
   static const std::string asf = fuzz::repository_file("tests/data/mocap/cmu_131.asf");
-  fuzz::accept([&] { fuzz::summarize_read(parse_asf_amc(asf, "cmu_131.asf", fuzz::text_of(data, size), "fuzz.amc"), ClipFormat::kAmc); });
+  fuzz::accept([&] {
+    fuzz::summarize_read(parse_asf_amc(asf, "cmu_131.asf", fuzz::text_of(data, size), "fuzz.amc"), ClipFormat::kAmc);
+  });
   return 0;
 }

@@ -7,8 +7,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace synopsis;
   fuzz::accept([&] {
-    fuzz::summarize_read(parse_asf_amc(fuzz::text_of(data, size), "fuzz.asf", ":FULLY-SPECIFIED\n:DEGREES\n1\n", "one.amc"),
-                         ClipFormat::kAmc);
+    fuzz::summarize_read(
+        parse_asf_amc(fuzz::text_of(data, size), "fuzz.asf", ":FULLY-SPECIFIED\n:DEGREES\n1\n", "one.amc"),
+        ClipFormat::kAmc);
   });
   return 0;
 }

@@ -28,7 +28,8 @@ void accept(Body&& body) {
     body();
   } catch (const InputError& e) {
     const std::string message = e.what();
-    if (message.empty() || message.find('\n') != std::string::npos || message.size() > InputError::kMaxMessage) std::abort();
+    if (message.empty() || message.find('\n') != std::string::npos || message.size() > InputError::kMaxMessage)
+      std::abort();
   }
 }
 

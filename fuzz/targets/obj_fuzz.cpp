@@ -8,7 +8,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace synopsis;
-  static const Skeleton skeleton = parse_bvh(fuzz::repository_file("tests/data/mocap/cmu_02_01_walk.bvh"), "walk.bvh").skeleton;
+  static const Skeleton skeleton =
+      parse_bvh(fuzz::repository_file("tests/data/mocap/cmu_02_01_walk.bvh"), "walk.bvh").skeleton;
   static const JointMap map = read_joint_map(fuzz::repository_path("scenes/rigs/makehuman_cmu.json"));
   static const ReferencePoints points = read_reference_points(map.points);
   fuzz::accept([&] { bind_mesh(parse_obj_mesh("fuzz.obj", fuzz::text_of(data, size)), skeleton, map, points); });

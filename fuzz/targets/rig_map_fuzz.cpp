@@ -8,12 +8,15 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace synopsis;
-  static const Skeleton skeleton = parse_bvh(fuzz::repository_file("tests/data/mocap/cmu_02_01_walk.bvh"), "walk.bvh").skeleton;
+  static const Skeleton skeleton =
+      parse_bvh(fuzz::repository_file("tests/data/mocap/cmu_02_01_walk.bvh"), "walk.bvh").skeleton;
   static const ReferencePoints points =
       parse_reference_points("points.txt", fuzz::repository_file("scenes/meshes/makehuman_hm08_joint_centroids.txt"));
-  static const TriangleMesh box = parse_obj_mesh("box.obj",
-                                                 "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nv -1 17 -1\nv 1 17 -1\nv 1 17 1\nv -1 17 1\n"
-                                                 "f 1 2 3 4\nf 5 8 7 6\nf 1 5 6 2\nf 2 6 7 3\nf 3 7 8 4\nf 4 8 5 1\n");
-  fuzz::accept([&] { bind_mesh(box, skeleton, parse_joint_map("scenes/rigs/fuzz.json", fuzz::text_of(data, size)), points); });
+  static const TriangleMesh box =
+      parse_obj_mesh("box.obj",
+                     "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nv -1 17 -1\nv 1 17 -1\nv 1 17 1\nv -1 17 1\n"
+                     "f 1 2 3 4\nf 5 8 7 6\nf 1 5 6 2\nf 2 6 7 3\nf 3 7 8 4\nf 4 8 5 1\n");
+  fuzz::accept(
+      [&] { bind_mesh(box, skeleton, parse_joint_map("scenes/rigs/fuzz.json", fuzz::text_of(data, size)), points); });
   return 0;
 }

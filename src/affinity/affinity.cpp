@@ -4,13 +4,12 @@
 
 #include "affinity/affinity.h"
 
-#include <sys/mman.h>
-
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
+#include <sys/mman.h>
 #include <vector>
 
 #include "util/error.h"
@@ -146,8 +145,8 @@ Eigen::MatrixXf AspectDistance::matrix() const {
   const Eigen::Index blocks = quaternions_.cols() / 4;
   const Eigen::RowVectorXd mean = quaternions_.colwise().mean();
   const Eigen::MatrixXd u = quaternions_.rowwise() - mean;  // column-major: contiguous over frames
-  Eigen::MatrixXd offset(n, blocks);                         // m.u per frame and block
-  Eigen::VectorXd mean_norm(blocks);                         // |m|^2 per block
+  Eigen::MatrixXd offset(n, blocks);                        // m.u per frame and block
+  Eigen::VectorXd mean_norm(blocks);                        // |m|^2 per block
   for (Eigen::Index k = 0; k < blocks; ++k) {
     offset.col(k) = u.middleCols(4 * k, 4) * mean.segment(4 * k, 4).transpose();
     mean_norm[k] = mean.segment(4 * k, 4).squaredNorm();
@@ -170,10 +169,10 @@ Eigen::MatrixXf AspectDistance::matrix() const {
       const int ni = std::min(kTile, n - i0), nj = std::min(kTile, n - j0);
       if (euclidean_.cols() > 0)
         dots.noalias() = euclidean_.middleRows(i0, ni) * euclidean_.middleRows(j0, nj).transpose();
-      else
-        dots.setZero(ni, nj);
+      else dots.setZero(ni, nj);
       for (Eigen::Index k = 0; k < blocks; ++k) {
-        const Column a0(&u(i0, 4 * k), ni), a1(&u(i0, 4 * k + 1), ni), a2(&u(i0, 4 * k + 2), ni), a3(&u(i0, 4 * k + 3), ni);
+        const Column a0(&u(i0, 4 * k), ni), a1(&u(i0, 4 * k + 1), ni), a2(&u(i0, 4 * k + 2), ni),
+            a3(&u(i0, 4 * k + 3), ni);
         const Column pa(&offset(i0, k), ni);
         for (int jb = 0; jb < nj; ++jb) {
           const int b = j0 + jb;

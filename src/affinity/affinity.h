@@ -87,6 +87,7 @@ class AspectDistance {
 Eigen::MatrixXf affinity_matrix(const Aspect& aspect, const AffinityOptions& options = {});
 
 // One matrix per aspect, in AspectKind order.
-std::array<Eigen::MatrixXf, kAspectCount> affinity_matrices(const Aspects& aspects, const AffinityOptions& options = {});
+std::array<Eigen::MatrixXf, kAspectCount> affinity_matrices(const Aspects& aspects,
+                                                            const AffinityOptions& options = {});
 
 }  // namespace synopsis

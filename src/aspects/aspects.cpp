@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "motion/loess.h"
 #include "motion/kinematics.h"
+#include "motion/loess.h"
 #include "motion/reference_frame.h"
 #include "util/error.h"
 #include "util/parallel.h"
@@ -78,9 +78,11 @@ void add_block(Aspect* a, int joint, int width, bool quaternion, double weight) 
 }  // namespace
 
 std::vector<int> analysis_file_frames(const Skeleton& skeleton, const Motion& motion, const AspectOptions& options) {
-  const std::optional<int> reference = options.keep_reference_frame ? std::nullopt : detect_reference_frame(skeleton, motion);
+  const std::optional<int> reference =
+      options.keep_reference_frame ? std::nullopt : detect_reference_frame(skeleton, motion);
   const int first = reference ? *reference + 1 : 0;
-  std::vector<int> frames = analysis_frames(std::max(0, motion.frame_count - first), motion.frame_rate(), options.analysis_rate);
+  std::vector<int> frames =
+      analysis_frames(std::max(0, motion.frame_count - first), motion.frame_rate(), options.analysis_rate);
   for (int& f : frames) f += first;
   return frames;
 }
@@ -97,7 +99,8 @@ Aspects compute_aspects(const Skeleton& skeleton, const Motion& motion, const As
   out.skipped_reference_frame = options.keep_reference_frame ? std::nullopt : detect_reference_frame(skeleton, motion);
   const int first = out.skipped_reference_frame ? *out.skipped_reference_frame + 1 : 0;
   const int count = motion.frame_count - first;
-  if (count < 2) throw InputError("the clip has " + std::to_string(count) + " frame(s) of motion; at least 2 are needed");
+  if (count < 2)
+    throw InputError("the clip has " + std::to_string(count) + " frame(s) of motion; at least 2 are needed");
 
   Motion m = slice(motion, first, count);
   if (options.smooth) {
@@ -140,7 +143,8 @@ Aspects compute_aspects(const Skeleton& skeleton, const Motion& motion, const As
     const int before = std::max(0, f - 1), after = std::min(count - 1, f + 1);
     for (const FeatureBlock& b : pos.blocks) pos.features.row(k).segment<3>(b.first_column) = at(f, b.joint);
     for (const FeatureBlock& b : vel.blocks)
-      vel.features.row(k).segment<3>(b.first_column) = (at(after, b.joint) - at(before, b.joint)) / ((after - before) * dt);
+      vel.features.row(k).segment<3>(b.first_column) =
+          (at(after, b.joint) - at(before, b.joint)) / ((after - before) * dt);
   }
 
   // Angles: the hinge joints' local quaternions, then the root's tilt as the world direction of its
@@ -154,7 +158,8 @@ Aspects compute_aspects(const Skeleton& skeleton, const Motion& motion, const As
   if (weights[AspectKind::kAngles][0] > 0) add_block(&ang, 0, 3, false, weights[AspectKind::kAngles][0]);
   if (weights[AspectKind::kAngularSpeeds][0] > 0) add_block(&spd, 0, 1, false, weights[AspectKind::kAngularSpeeds][0]);
   for (int j : hinge_joints)
-    if (weights[AspectKind::kAngularSpeeds][j] > 0) add_block(&spd, j, 1, false, weights[AspectKind::kAngularSpeeds][j]);
+    if (weights[AspectKind::kAngularSpeeds][j] > 0)
+      add_block(&spd, j, 1, false, weights[AspectKind::kAngularSpeeds][j]);
   ang.features.resize(n, ang.blocks.empty() ? 0 : ang.blocks.back().first_column + ang.blocks.back().width);
   spd.features.resize(n, static_cast<Eigen::Index>(spd.blocks.size()));
   for (int k = 0; k < n; ++k) {

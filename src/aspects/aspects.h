@@ -32,11 +32,11 @@ namespace synopsis {
 
 // A group of columns that belong to one joint.
 struct FeatureBlock {
-  int joint = -1;          // skeleton joint index
+  int joint = -1;  // skeleton joint index
   int first_column = 0;
-  int width = 0;           // 3 (positions, velocities), 4 (quaternions), 1 (speeds)
-  bool quaternion = false; // sign-aware distance: q and -q are the same rotation
-  double weight = 1.0;     // b_j of Eq. 1
+  int width = 0;            // 3 (positions, velocities), 4 (quaternions), 1 (speeds)
+  bool quaternion = false;  // sign-aware distance: q and -q are the same rotation
+  double weight = 1.0;      // b_j of Eq. 1
 };
 
 struct Aspect {

@@ -37,10 +37,13 @@ JointWeightOverrides parse_joint_weight_overrides(const std::string& file, const
       out.all[key] = weight(root, key);
       continue;
     }
-    const auto kind = std::find_if(kAllAspects.begin(), kAllAspects.end(), [&](AspectKind k) { return key == aspect_name(k); });
-    if (kind == kAllAspects.end()) root.fail(key, "a joint weight, or an object named positions, angles, velocities or angular_speeds");
+    const auto kind =
+        std::find_if(kAllAspects.begin(), kAllAspects.end(), [&](AspectKind k) { return key == aspect_name(k); });
+    if (kind == kAllAspects.end())
+      root.fail(key, "a joint weight, or an object named positions, angles, velocities or angular_speeds");
     const JsonObject aspect = root.object(key);
-    for (const std::string& joint : aspect.keys()) out.per_aspect[static_cast<int>(*kind)][joint] = weight(aspect, joint);
+    for (const std::string& joint : aspect.keys())
+      out.per_aspect[static_cast<int>(*kind)][joint] = weight(aspect, joint);
   }
   return out;
 }

@@ -38,7 +38,8 @@ struct JointWeightOverrides {
 // named after an aspect to that one; weights in [0, 10^6]). Throws InputError naming the file and
 // the JSON Pointer of the field on anything else.
 JointWeightOverrides read_joint_weight_overrides(const std::string& path);
-JointWeightOverrides parse_joint_weight_overrides(const std::string& file, const std::string& text);  // file: for messages
+JointWeightOverrides parse_joint_weight_overrides(const std::string& file,
+                                                  const std::string& text);  // file: for messages
 
 struct JointWeights {
   std::array<std::vector<double>, kAspectCount> per_aspect;  // [aspect][joint]

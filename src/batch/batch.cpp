@@ -37,8 +37,7 @@ std::string one_line_error(std::string message, const LibraryClip& clip) {
 // The clips of a plan in flight: entries by clip index, which are finished, the checkpoint.
 class Run {
  public:
-  explicit Run(const BatchPlan& plan)
-      : plan_(plan), entries_(plan.clips.size()), finished_(plan.clips.size(), 0) {}
+  explicit Run(const BatchPlan& plan) : plan_(plan), entries_(plan.clips.size()), finished_(plan.clips.size(), 0) {}
 
   void run(int jobs, Progress* progress, const std::function<bool()>& stop) {
     const std::vector<LibraryClip>& clips = plan_.clips;
@@ -126,11 +125,11 @@ std::string sheet_title(const BatchPlan& plan, size_t done) {
   const int n = static_cast<int>(plan.clips.size());
   const Shard& shard = plan.request.shard;
   const std::string count = std::to_string(n) + (n == 1 ? " clip" : " clips");
-  std::string title = library_name(plan.request.library) + " \u2014 " +
-                      (shard.whole() ? count
-                                     : "shard " + std::to_string(shard.index) + " of " + std::to_string(shard.count) +
-                                           ", " + std::to_string(n) + " of " + std::to_string(plan.library_clips) +
-                                           " clips");
+  std::string title =
+      library_name(plan.request.library) + " \u2014 " +
+      (shard.whole() ? count
+                     : "shard " + std::to_string(shard.index) + " of " + std::to_string(shard.count) + ", " +
+                           std::to_string(n) + " of " + std::to_string(plan.library_clips) + " clips");
   if (static_cast<int>(done) < n) title += ", stopped after " + std::to_string(done);
   return title;
 }

@@ -55,12 +55,12 @@ namespace synopsis {
 struct BatchRequest {
   std::filesystem::path library;  // the folder of clips
   std::filesystem::path outdir;
-  SceneSpec scene;                // every clip's; its clip is set per clip
+  SceneSpec scene;  // every clip's; its clip is set per clip
   AspectOptions aspects;
-  Shard shard;                    // the whole library by default
-  int jobs = 1;                   // clips at once, clamped to [1, clips]
-  int threads = 0;                // in all, shared by the jobs; 0 = all cores
-  bool force = false;             // render even the pictures that are up to date
+  Shard shard;         // the whole library by default
+  int jobs = 1;        // clips at once, clamped to [1, clips]
+  int threads = 0;     // in all, shared by the jobs; 0 = all cores
+  bool force = false;  // render even the pictures that are up to date
 };
 
 struct BatchResult {
@@ -68,8 +68,8 @@ struct BatchResult {
   int clips = 0;                    // in the run (the shard's)
   int library_clips = 0;            // in the whole library
   int rendered = 0, up_to_date = 0, failed = 0;
-  bool stopped = false;             // `stop` ended the run before every clip was done
-  std::filesystem::path sheet;      // the contact sheet written
+  bool stopped = false;         // `stop` ended the run before every clip was done
+  std::filesystem::path sheet;  // the contact sheet written
 };
 
 // The library's display name: its folder's name ("." and ".." resolved).

@@ -54,8 +54,10 @@ std::vector<LibraryClip> find_clips(const fs::path& dir) {
     clips.push_back(std::move(c));
   }
   if (ec) throw InputError(dir.string() + ": cannot read the folder: " + ec.message());
-  if (clips.empty()) throw InputError(dir.string() + ": no clips (.bvh, or .amc with its .asf) in this folder or below");
-  std::sort(clips.begin(), clips.end(), [](const LibraryClip& a, const LibraryClip& b) { return a.relative < b.relative; });
+  if (clips.empty())
+    throw InputError(dir.string() + ": no clips (.bvh, or .amc with its .asf) in this folder or below");
+  std::sort(clips.begin(), clips.end(),
+            [](const LibraryClip& a, const LibraryClip& b) { return a.relative < b.relative; });
 
   std::map<std::string, int> users;  // output stem -> clips that want it
   for (const LibraryClip& c : clips) ++users[stem_path(c.relative)];
@@ -65,8 +67,8 @@ std::vector<LibraryClip> find_clips(const fs::path& dir) {
     c.output = (users[stem] > 1 || looks_like_the_sheet(stem) ? c.relative : stem) + ".png";
     const auto [at, fresh] = taken.emplace(c.output, &c);
     if (!fresh)
-      throw InputError(dir.string() + ": " + at->second->relative + " and " + c.relative + " would both write " + c.output +
-                       "; rename one of them");
+      throw InputError(dir.string() + ": " + at->second->relative + " and " + c.relative + " would both write " +
+                       c.output + "; rename one of them");
   }
   return clips;
 }
@@ -85,7 +87,8 @@ Shard parse_shard(const std::string& text) {
   if (slash == std::string::npos) throw bad();
   Shard s;
   const auto number = [&](std::string_view part, int* out) {
-    if (part.empty() || part.size() > 9 || !std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    if (part.empty() || part.size() > 9 ||
+        !std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; }))
       throw bad();
     std::from_chars(part.data(), part.data() + part.size(), *out);
   };
@@ -105,7 +108,8 @@ std::uint64_t fnv1a64(std::string_view bytes) {
 }
 
 bool in_shard(const LibraryClip& clip, const Shard& shard) {
-  return fnv1a64(clip.relative) % static_cast<std::uint64_t>(shard.count) == static_cast<std::uint64_t>(shard.index - 1);
+  return fnv1a64(clip.relative) % static_cast<std::uint64_t>(shard.count) ==
+         static_cast<std::uint64_t>(shard.index - 1);
 }
 
 }  // namespace synopsis

@@ -80,7 +80,8 @@ std::string manifest_csv(const std::vector<BatchEntry>& entries) {
   return s;
 }
 
-void write_manifest(const std::filesystem::path& outdir, const std::string& suffix, const std::vector<BatchEntry>& entries) {
+void write_manifest(const std::filesystem::path& outdir, const std::string& suffix,
+                    const std::vector<BatchEntry>& entries) {
   write_file_atomically(outdir / ("manifest" + suffix + ".json"), manifest_json(entries));
   write_file_atomically(outdir / ("manifest" + suffix + ".csv"), manifest_csv(entries));
 }

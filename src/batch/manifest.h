@@ -45,6 +45,7 @@ std::string manifest_csv(const std::vector<BatchEntry>& entries);
 std::string csv_field(std::string_view text);
 
 // OUTDIR/manifest<suffix>.json and .csv (suffix: Shard::suffix()).
-void write_manifest(const std::filesystem::path& outdir, const std::string& suffix, const std::vector<BatchEntry>& entries);
+void write_manifest(const std::filesystem::path& outdir, const std::string& suffix,
+                    const std::vector<BatchEntry>& entries);
 
 }  // namespace synopsis

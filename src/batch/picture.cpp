@@ -38,7 +38,8 @@ std::vector<int> by_rank(const std::vector<int>& frames, const std::vector<int>&
 
 std::optional<std::vector<int>> int_list(const std::string& text) {
   const auto j = nlohmann::json::parse(text, nullptr, false);
-  if (!j.is_array() || !std::all_of(j.begin(), j.end(), [](const auto& v) { return v.is_number_integer(); })) return std::nullopt;
+  if (!j.is_array() || !std::all_of(j.begin(), j.end(), [](const auto& v) { return v.is_number_integer(); }))
+    return std::nullopt;
   return j.get<std::vector<int>>();
 }
 
@@ -50,7 +51,8 @@ std::string settings_fingerprint(const SceneSpec& s, const AspectOptions& a) {
   J weights = J::object();
   if (!a.weight_overrides.all.empty()) weights["all"] = a.weight_overrides.all;
   for (AspectKind kind : kAllAspects)
-    if (const auto& m = a.weight_overrides.per_aspect[static_cast<size_t>(kind)]; !m.empty()) weights[aspect_name(kind)] = m;
+    if (const auto& m = a.weight_overrides.per_aspect[static_cast<size_t>(kind)]; !m.empty())
+      weights[aspect_name(kind)] = m;
   J j;
   j["synopsis"] = SYNOPSIS_VERSION;
   const StylePlan plan = plan_style(s);
@@ -61,26 +63,30 @@ std::string settings_fingerprint(const SceneSpec& s, const AspectOptions& a) {
   j["kernels"] = s.image.native_kernels ? "native" : "portable";
   j["poses"] = plan.poses;
   j["method"] = s.selection.method;
-  j["analysis"] = {{"rate", a.analysis_rate},          {"keep_reference_frame", a.keep_reference_frame},
-                   {"smooth", a.smooth},               {"loess_bandwidth", a.loess_bandwidth},
-                   {"loess_degree", a.loess_degree},   {"weights", weights}};
+  j["analysis"] = {{"rate", a.analysis_rate},
+                   {"keep_reference_frame", a.keep_reference_frame},
+                   {"smooth", a.smooth},
+                   {"loess_bandwidth", a.loess_bandwidth},
+                   {"loess_degree", a.loess_degree},
+                   {"weights", weights}};
   return j.dump();
 }
 
 // The one place a clip is rendered and its picture written: the render job gives the page, the
 // page writer encodes it, and this adds the metadata the batch reads back when it resumes.
-PictureFacts render_one(const SceneSpec& scene, const AspectOptions& aspects, const fs::path& out, const std::string& relative,
-                        const std::string& settings) {
+PictureFacts render_one(const SceneSpec& scene, const AspectOptions& aspects, const fs::path& out,
+                        const std::string& relative, const std::string& settings) {
   const RenderJobResult r = run_render_job(scene, aspects);
   // The rate to 0.001: cgspeed's frame time 0.0083333 is meant as 120 fps, not 120.00048.
   const double fps = std::round(r.clip.motion.frame_rate() * 1000.0) / 1000.0;
-  const PictureFacts facts{r.clip.motion.frame_count, fps, by_rank(pose_values(r.report, &PoseReport::frame), pose_values(r.report, &PoseReport::rank))};
+  const PictureFacts facts{
+      r.clip.motion.frame_count, fps,
+      by_rank(pose_values(r.report, &PoseReport::frame), pose_values(r.report, &PoseReport::rank))};
   // synopsis:clip is the path under the library, so the picture does not depend on where it is.
-  const ImageMetadata metadata =
-      picture_metadata(r, relative,
-                       {{"synopsis:settings", settings},
-                        {"synopsis:clip_frames", std::to_string(facts.frames)},
-                        {"synopsis:fps", number_text(facts.fps)}});
+  const ImageMetadata metadata = picture_metadata(r, relative,
+                                                  {{"synopsis:settings", settings},
+                                                   {"synopsis:clip_frames", std::to_string(facts.frames)},
+                                                   {"synopsis:fps", number_text(facts.fps)}});
   write_page(out, r.page, metadata);
   return facts;
 }

@@ -47,6 +47,7 @@ PictureFacts render_one(const SceneSpec& scene, const AspectOptions& aspects, co
 
 // The facts of `out` if it is up to date for `clip` and `settings`, else nullopt. Never throws for
 // a missing or unreadable picture.
-std::optional<PictureFacts> up_to_date(const LibraryClip& clip, const std::filesystem::path& out, const std::string& settings);
+std::optional<PictureFacts> up_to_date(const LibraryClip& clip, const std::filesystem::path& out,
+                                       const std::string& settings);
 
 }  // namespace synopsis

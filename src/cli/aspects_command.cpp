@@ -7,8 +7,8 @@
 #include "affinity/affinity.h"
 #include "cli/clip_options.h"
 #include "cli/commands.h"
-#include "io/atomic_file.h"
 #include "figures/heatmap.h"
+#include "io/atomic_file.h"
 #include "io/npy.h"
 
 namespace synopsis::cli {
@@ -30,8 +30,8 @@ nlohmann::json describe(const Clip& clip, const Aspects& aspects, const Affinity
   j["frames"] = aspects.frames;
   j["frame_time"] = aspects.frame_time;
   j["file_frame_time"] = clip.motion.frame_time;
-  j["reference_frame"] = aspects.skipped_reference_frame ? nlohmann::json(*aspects.skipped_reference_frame)
-                                                         : nlohmann::json(nullptr);
+  j["reference_frame"] =
+      aspects.skipped_reference_frame ? nlohmann::json(*aspects.skipped_reference_frame) : nlohmann::json(nullptr);
   j["time_window"] = affinity.time_window;
   for (AspectKind kind : kAllAspects) {
     nlohmann::json blocks = nlohmann::json::array();
@@ -54,8 +54,8 @@ void run_aspects(const AspectsCommand& cmd) {
   for (AspectKind kind : kAllAspects) panels.push_back({matrices[static_cast<int>(kind)], aspect_name(kind)});
 
   for (const HeatmapPanel& p : panels) write_heatmap_png(dir / (p.title + ".png"), p, time);
-  const std::string title = std::filesystem::path(clip.path).filename().string() + " — " +
-                            std::to_string(aspects.frame_count()) + " poses";
+  const std::string title =
+      std::filesystem::path(clip.path).filename().string() + " — " + std::to_string(aspects.frame_count()) + " poses";
   write_heatmap_grid_png(dir / "affinity.png", panels, time, title);
   if (cmd.raw) {
     for (const HeatmapPanel& p : panels) write_npy(dir / (p.title + ".npy"), p.matrix);
@@ -69,7 +69,8 @@ void run_aspects(const AspectsCommand& cmd) {
 }  // namespace
 
 void add_aspects_command(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("aspects", "Write the four aspect affinity matrices as heatmap PNGs (paper Fig. 4)");
+  CLI::App* cmd =
+      app.add_subcommand("aspects", "Write the four aspect affinity matrices as heatmap PNGs (paper Fig. 4)");
   auto state = std::make_shared<AspectsCommand>();
   state->clip.add_to(cmd);
   state->analysis.add_to(cmd);

@@ -11,14 +11,13 @@
 // code is then 128 + the signal (130, 143). A second signal stops at once, as the default action
 // would; every file is written atomically, so that too leaves no partial file, only the clips in
 // flight undone.
-#include <unistd.h>
-
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <memory>
 #include <optional>
+#include <unistd.h>
 
 #include "batch/batch.h"
 #include "cli/clip_options.h"
@@ -71,7 +70,8 @@ class StopOnSignals {
   StopOnSignals& operator=(const StopOnSignals&) = delete;
 
  private:
-  struct sigaction saved_int_ {}, saved_term_ {};
+  struct sigaction saved_int_ {
+  }, saved_term_{};
 };
 
 // The scene every clip of the run shares (its clip is set per clip).
@@ -131,9 +131,11 @@ void add_batch_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "batch", "Illustrate every clip of a library folder: one picture a clip, a contact sheet and a manifest");
   auto state = std::make_shared<BatchCommand>();
-  cmd->add_option("DIR", state->dir, "The library: a folder of .bvh and .amc clips (with their .asf), searched at any depth")
+  cmd->add_option("DIR", state->dir,
+                  "The library: a folder of .bvh and .amc clips (with their .asf), searched at any depth")
       ->required();
-  cmd->add_option("-o,--output", state->outdir, "Output folder: the pictures (folders mirrored), contact sheet and manifest")
+  cmd->add_option("-o,--output", state->outdir,
+                  "Output folder: the pictures (folders mirrored), contact sheet and manifest")
       ->required();
   cmd->add_option("--style", state->style,
                   "thumbnail (the default: 320 x 180, 8 spp), strobe, plain, expanded, strip, rows, panels or segments "
@@ -143,18 +145,23 @@ void add_batch_command(CLI::App& app) {
   cmd->add_option("--jobs", state->jobs, "Clips rendered at once; the output does not depend on it")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
-  cmd->add_option("--shard", state->shard,
-                  "Take only shard I of N (e.g. 2/8): the clips whose path hashes to it, for spreading a library over machines");
+  cmd->add_option(
+      "--shard", state->shard,
+      "Take only shard I of N (e.g. 2/8): the clips whose path hashes to it, for spreading a library over machines");
   cmd->add_flag("--force", state->force, "Render every clip, even those whose picture is up to date");
   cmd->add_flag("--native-kernels", state->native_kernels,
                 "Embree's widest kernels for this CPU: faster, but the bytes may differ a little from another CPU's");
-  cmd->add_option("--width", state->width, "Picture width in pixels (with --height)")->check(up_to_limit(8, Limit::kImageSide));
-  cmd->add_option("--height", state->height, "Picture height in pixels (with --width)")->check(up_to_limit(8, Limit::kImageSide));
+  cmd->add_option("--width", state->width, "Picture width in pixels (with --height)")
+      ->check(up_to_limit(8, Limit::kImageSide));
+  cmd->add_option("--height", state->height, "Picture height in pixels (with --width)")
+      ->check(up_to_limit(8, Limit::kImageSide));
   cmd->add_option("--spp", state->spp, "Samples per pixel")->check(up_to_limit(1, Limit::kSpp));
-  cmd->add_option("--poses", state->poses, "Number of key poses (the style's own by default: thumbnail 3, see synopsis render)")
+  cmd->add_option("--poses", state->poses,
+                  "Number of key poses (the style's own by default: thumbnail 3, see synopsis render)")
       ->check(CLI::Range(1, 64));
   cmd->add_option("--seed", state->seed, "Sampling seed")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--threads", state->threads, "Worker threads in all (0 = all cores), shared by the jobs; the output does not depend on it")
+  cmd->add_option("--threads", state->threads,
+                  "Worker threads in all (0 = all cores), shared by the jobs; the output does not depend on it")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   state->analysis.add_to(cmd);

@@ -10,7 +10,8 @@ CLI::Validator up_to_limit(int low, Limit which) {
         long long value = 0;
         if (!CLI::detail::lexical_cast(text, value)) return "expected a whole number, found '" + text + "'";
         if (value < low) return text + " is less than " + std::to_string(low);
-        if (value > limit(which)) return text + " is more than " + std::to_string(limit(which)) + " (" + limit_variable(which) + " raises it)";
+        if (value > limit(which))
+          return text + " is more than " + std::to_string(limit(which)) + " (" + limit_variable(which) + " raises it)";
         return {};
       },
       "[" + std::to_string(low) + "..limit]");
@@ -19,8 +20,7 @@ CLI::Validator up_to_limit(int low, Limit which) {
 const CLI::Range kScaleRange(1e-6, 1e6);
 
 void ClipOptions::add_to(CLI::App* command) {
-  command->add_option("CLIP", path, "Motion clip: a .bvh file, or an .amc file with its .asf beside it")
-      ->required();
+  command->add_option("CLIP", path, "Motion clip: a .bvh file, or an .amc file with its .asf beside it")->required();
   command->add_option("--asf", load.asf_path, "Skeleton (.asf) for an .amc clip, if not found beside it");
   command->add_option("--scale", load.scale, "Multiply every length by this factor")
       ->check(kScaleRange)

@@ -1,8 +1,8 @@
 // synopsis eval ANNOTATIONS.json: every method on every annotated clip, scored like the paper's
 // Table 1 — annotated key moments caught one to one by a pick within the tolerance, k = moments + 2.
 #include <chrono>
-#include <filesystem>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <memory>
@@ -56,9 +56,11 @@ void run_eval(const EvalCommand& cmd) {
       if (method_uses(m, setting)) names += (names.empty() ? "" : ", ") + std::string(key_pose_method_name(m));
     return names;
   };
-  const bool dims = cmd.key_poses.embedding.dims > 0, windows = cmd.key_poses.delta_seconds > 0 || cmd.key_poses.gamma_seconds > 0;
+  const bool dims = cmd.key_poses.embedding.dims > 0,
+             windows = cmd.key_poses.delta_seconds > 0 || cmd.key_poses.gamma_seconds > 0;
   if ((dims && applies(MethodSetting::kDims).empty()) || (windows && applies(MethodSetting::kSelection).empty()))
-    throw InputError(std::string("eval: no method scored uses ") + (dims && applies(MethodSetting::kDims).empty() ? "--dims" : "--delta / --gamma") +
+    throw InputError(std::string("eval: no method scored uses ") +
+                     (dims && applies(MethodSetting::kDims).empty() ? "--dims" : "--delta / --gamma") +
                      "; add a method that does (--methods)");
   if (dims) std::printf("dims %d: for %s\n", cmd.key_poses.embedding.dims, applies(MethodSetting::kDims).c_str());
   if (windows) std::printf("delta / gamma: for %s\n", applies(MethodSetting::kSelection).c_str());
@@ -96,9 +98,10 @@ void run_eval(const EvalCommand& cmd) {
       if (analysis_times.empty())
         for (int f : r.aspects.frames) analysis_times.push_back(f * clip.motion.frame_time);
       total_hits[m] += cell.hits;
-      row["methods"][key_pose_method_name(m)] = {{"hits", cell.hits},
-                                                 {"stress", cell.stress >= 0 ? nlohmann::json(cell.stress) : nlohmann::json(nullptr)},
-                                                 {"seconds", cell.seconds}};
+      row["methods"][key_pose_method_name(m)] = {
+          {"hits", cell.hits},
+          {"stress", cell.stress >= 0 ? nlohmann::json(cell.stress) : nlohmann::json(nullptr)},
+          {"seconds", cell.seconds}};
     }
     const double chance = random_matched_moments(analysis_times, moment_times, k, tolerance);
     row["random"] = chance;
@@ -113,10 +116,8 @@ void run_eval(const EvalCommand& cmd) {
     std::printf("%-44s %-5s %4s", "  stress-1 / seconds", "", "");
     for (KeyPoseMethod m : methods) {
       char text[32];
-      if (cells[m].stress >= 0)
-        std::snprintf(text, sizeof text, "%.3f/%.2f", cells[m].stress, cells[m].seconds);
-      else
-        std::snprintf(text, sizeof text, "-/%.2f", cells[m].seconds);
+      if (cells[m].stress >= 0) std::snprintf(text, sizeof text, "%.3f/%.2f", cells[m].stress, cells[m].seconds);
+      else std::snprintf(text, sizeof text, "-/%.2f", cells[m].seconds);
       std::printf(" %9s", text);
     }
     std::printf("\n");
@@ -139,7 +140,8 @@ void add_eval_command(CLI::App& app) {
   state->analysis.add_to(cmd);
   cmd->add_option("--methods", state->methods, "Methods to score (default: all)")->delimiter(',');
   cmd->add_option("--split", state->split, "all|development|test")->capture_default_str();
-  cmd->add_option("--tolerance", state->tolerance, "Seconds (default: the file's, else 0.1)")->check(CLI::PositiveNumber);
+  cmd->add_option("--tolerance", state->tolerance, "Seconds (default: the file's, else 0.1)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--dims", state->key_poses.embedding.dims, "Embedding dimensions (default: automatic)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--delta", state->key_poses.delta_seconds, "Eq. 6 window in seconds (default: automatic)")

@@ -43,8 +43,9 @@ void run_info(const ClipOptions& options, bool json) {
             << "frame time:      " << s.frame_time << " s (" << 1.0 / s.frame_time << " fps)\n"
             << "duration:        " << s.duration << " s\n"
             << "reference frame: "
-            << (s.reference_frame ? std::to_string(*s.reference_frame) + " (skipped by the analysis; --keep-reference-frame keeps it)"
-                                  : std::string("none"))
+            << (s.reference_frame
+                    ? std::to_string(*s.reference_frame) + " (skipped by the analysis; --keep-reference-frame keeps it)"
+                    : std::string("none"))
             << "\n"
             << "bounding box:    [" << s.bbox_min.transpose() << "] .. [" << s.bbox_max.transpose() << "]\n"
             << "rest height:     " << s.rest_height << " units";
@@ -62,7 +63,8 @@ void run_info(const ClipOptions& options, bool json) {
 }  // namespace
 
 void add_info_command(CLI::App& app) {
-  CLI::App* cmd = app.add_subcommand("info", "Joints, frames, frame time, duration, reference frame, bounding box, units");
+  CLI::App* cmd =
+      app.add_subcommand("info", "Joints, frames, frame time, duration, reference frame, bounding box, units");
   auto options = std::make_shared<ClipOptions>();
   auto json = std::make_shared<bool>(false);
   options->add_to(cmd);

@@ -57,7 +57,8 @@ SceneSpec scene_of(const RenderCommand& cmd) {
   if (cmd.height) s.image.height = *cmd.height;
   if (!cmd.layout.empty()) s.layout = cmd.layout;
   if (!cmd.rows.empty()) {
-    if (!std::is_sorted(cmd.rows.begin(), cmd.rows.end()) || std::adjacent_find(cmd.rows.begin(), cmd.rows.end()) != cmd.rows.end())
+    if (!std::is_sorted(cmd.rows.begin(), cmd.rows.end()) ||
+        std::adjacent_find(cmd.rows.begin(), cmd.rows.end()) != cmd.rows.end())
       throw InputError("render: --rows expects poses per row growing from row to row, e.g. --rows 3 5 7");
     s.rows = cmd.rows;
   }
@@ -85,7 +86,8 @@ nlohmann::json report_json(const RenderJobResult& r, double seconds) {
   j["height"] = rep.height;
   j["poses"] = nlohmann::json::array();
   for (const PoseReport& p : rep.poses) {
-    nlohmann::json pose = {{"rank", p.rank}, {"frame", p.frame}, {"time", p.time}, {"opacity", p.opacity}, {"coverage", p.coverage}};
+    nlohmann::json pose = {
+        {"rank", p.rank}, {"frame", p.frame}, {"time", p.time}, {"opacity", p.opacity}, {"coverage", p.coverage}};
     pose["bbox"] = p.bbox ? nlohmann::json(*p.bbox) : nlohmann::json(nullptr);
     pose["ellipse"] = nullptr;
     if (p.ellipse)
@@ -97,7 +99,8 @@ nlohmann::json report_json(const RenderJobResult& r, double seconds) {
   }
   if (r.panels.size() > 1) {
     j["panels"] = nlohmann::json::array();
-    for (const PanelResult& panel : r.panels) j["panels"].push_back({panel.rect.x, panel.rect.y, panel.rect.width, panel.rect.height});
+    for (const PanelResult& panel : r.panels)
+      j["panels"].push_back({panel.rect.x, panel.rect.y, panel.rect.width, panel.rect.height});
   }
   if (!r.segments.empty()) {
     j["segments"] = nlohmann::json::array();
@@ -111,19 +114,25 @@ nlohmann::json report_json(const RenderJobResult& r, double seconds) {
     j["candidates"] = nlohmann::json::array();
     for (const PoseDecision& d : r.decisions) {
       const KeyPose& p = r.key_poses.poses[static_cast<size_t>(d.candidate)];
-      j["candidates"].push_back({{"rank", p.rank}, {"frame", p.frame}, {"state", pose_state_name(d.state)},
-                                 {"overlap", d.overlap}, {"hides", d.hides}});
+      j["candidates"].push_back({{"rank", p.rank},
+                                 {"frame", p.frame},
+                                 {"state", pose_state_name(d.state)},
+                                 {"overlap", d.overlap},
+                                 {"hides", d.hides}});
     }
   }
   if (r.layout)
-    j["layout"] = {{"energy_before", r.layout->energy_before}, {"energy_after", r.layout->energy_after},
-                   {"overlap_before", r.layout->overlap_before}, {"overlap_after", r.layout->overlap_after}};
+    j["layout"] = {{"energy_before", r.layout->energy_before},
+                   {"energy_after", r.layout->energy_after},
+                   {"overlap_before", r.layout->overlap_before},
+                   {"overlap_after", r.layout->overlap_after}};
   j["clip"] = r.clip.path;
   j["style"] = style_name(r.plan.style);
   j["method"] = r.scene.selection.method;
   j["spp"] = r.plan.spp;
   const RenderStats& st = r.stats;
-  j["render"] = {{"rays", st.rays()}, {"seconds", st.total_seconds},
+  j["render"] = {{"rays", st.rays()},
+                 {"seconds", st.total_seconds},
                  {"rays_per_second", st.total_seconds > 0 ? static_cast<double>(st.rays()) / st.total_seconds : 0.0}};
   j["seconds"] = seconds;
   return j;
@@ -132,8 +141,10 @@ nlohmann::json report_json(const RenderJobResult& r, double seconds) {
 void run_render(RenderCommand& cmd) {
   const auto start = std::chrono::steady_clock::now();
   const SceneSpec scene = scene_of(cmd);
-  if (scene.output.empty()) throw InputError("render: give an output file with -o FILE.png|FILE.exr (or \"output\" in the scene)");
-  if (!is_page_file(scene.output)) throw InputError(scene.output + ": expected an output file ending in .png, .exr, .pdf or .svg");
+  if (scene.output.empty())
+    throw InputError("render: give an output file with -o FILE.png|FILE.exr (or \"output\" in the scene)");
+  if (!is_page_file(scene.output))
+    throw InputError(scene.output + ": expected an output file ending in .png, .exr, .pdf or .svg");
   if (!cmd.obj.empty() && std::filesystem::path(cmd.obj).extension() != ".obj")
     throw InputError(cmd.obj + ": expected a mesh file ending in .obj");
   set_thread_count(cmd.threads);
@@ -142,7 +153,8 @@ void run_render(RenderCommand& cmd) {
     // A bar on stderr while the picture renders, when stderr is a terminal.
     Progress bar(1000);
     bar.set_label(scene.output);
-    r = run_render_job(scene, cmd.analysis.resolve(), [&bar](double share) { bar.set_done(static_cast<int>(share * 1000.0)); });
+    r = run_render_job(scene, cmd.analysis.resolve(),
+                       [&bar](double share) { bar.set_done(static_cast<int>(share * 1000.0)); });
   }
 
   write_page(scene.output, r.page, picture_metadata(r, r.clip.path));
@@ -162,7 +174,8 @@ void run_render(RenderCommand& cmd) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!scene.report.empty()) write_file_atomically(scene.report, report_json(r, seconds).dump(2) + "\n");
   std::printf("%s: %s, %zu key poses (frames %s), %dx%d, %d spp, overlap %.3f, %.2f s\n", scene.output.c_str(),
-              style_name(r.plan.style), r.report.poses.size(), list_text(pose_values(r.report, &PoseReport::frame)).c_str(), r.page.width, r.page.height, r.plan.spp,
+              style_name(r.plan.style), r.report.poses.size(),
+              list_text(pose_values(r.report, &PoseReport::frame)).c_str(), r.page.width, r.page.height, r.plan.spp,
               r.report.total_overlap, seconds);
 }
 
@@ -172,29 +185,35 @@ void add_render_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("render", "Ray-trace the ranked key poses of a clip into one picture (a strobe)");
   auto state = std::make_shared<RenderCommand>();
   cmd->add_option("INPUT", state->input, "A clip (.bvh, .amc) or a scene file (.json, see scenes/)")->required();
-  cmd->add_option("-o,--output", state->output,
-                  "Picture to write: .png (8-bit sRGB), .exr (linear, with depth, ids, normals), .pdf or .svg (vector marks)");
+  cmd->add_option(
+      "-o,--output", state->output,
+      "Picture to write: .png (8-bit sRGB), .exr (linear, with depth, ids, normals), .pdf or .svg (vector marks)");
   cmd->add_option("--report", state->report, "Write a JSON report: pose boxes, coverage and overlaps");
   cmd->add_option("--obj", state->obj, "Also write the posed meshes as OBJ (+ MTL with per-rank materials)");
-  cmd->add_option("--poses", state->poses,
-                  "Number of key poses (the style's own by default: 7, thumbnail 3, segments 4 a view, rows and panels theirs)")
+  cmd->add_option(
+         "--poses", state->poses,
+         "Number of key poses (the style's own by default: 7, thumbnail 3, segments 4 a view, rows and panels theirs)")
       ->check(CLI::Range(1, 64));
   cmd->add_option("--method", state->method, "rmds|mds|classical|pca|raw|uniform|simplify|kmedoids");
-  cmd->add_option("--style", state->style,
-                  "strobe (poses placed by their silhouettes, the default), plain (all K as ranked), expanded (occluding "
-                  "poses moved apart), thumbnail, strip (storyboard), rows (the hierarchy), panels (a comic page from "
-                  "--layout), segments (one view per part of a winding path)")
+  cmd->add_option(
+         "--style", state->style,
+         "strobe (poses placed by their silhouettes, the default), plain (all K as ranked), expanded (occluding "
+         "poses moved apart), thumbnail, strip (storyboard), rows (the hierarchy), panels (a comic page from "
+         "--layout), segments (one view per part of a winding path)")
       ->check(CLI::IsMember(style_names()));
-  cmd->add_option("--layout", state->layout, "panels: a template in layout/ (e.g. grid-2x2, strip-4, page-3rows) or a layout file");
+  cmd->add_option("--layout", state->layout,
+                  "panels: a template in layout/ (e.g. grid-2x2, strip-4, page-3rows) or a layout file");
   cmd->add_option("--rows", state->rows, "rows: poses per row (default 3 5 7)")->check(CLI::Range(1, 64));
-  cmd->add_option("--segments", state->segments, "segments: at most this many views (default 4)")->check(CLI::Range(1, 16));
+  cmd->add_option("--segments", state->segments, "segments: at most this many views (default 4)")
+      ->check(CLI::Range(1, 16));
   cmd->add_flag("--trajectory", state->trajectory, "Draw the root's path on the floor, in front of the figures");
   cmd->add_flag("--arrow", state->arrow, "Draw an arrow the way the action goes");
   cmd->add_option("--width", state->width, "Image width in pixels")->check(up_to_limit(8, Limit::kImageSide));
   cmd->add_option("--height", state->height, "Image height in pixels")->check(up_to_limit(8, Limit::kImageSide));
   cmd->add_option("--spp", state->spp, "Samples per pixel")->check(up_to_limit(1, Limit::kSpp));
   cmd->add_option("--seed", state->seed, "Sampling seed")->check(CLI::NonNegativeNumber);
-  cmd->add_option("--mesh", state->rig_mesh, "A character mesh (.obj) to bind instead of the mannequin; needs --rig-map");
+  cmd->add_option("--mesh", state->rig_mesh,
+                  "A character mesh (.obj) to bind instead of the mannequin; needs --rig-map");
   cmd->add_option("--rig-map", state->rig_map, "The joint map binding --mesh (e.g. scenes/rigs/makehuman_cmu.json)");
   cmd->add_flag("--no-outline", state->no_outline, "No ink lines");
   cmd->add_flag("--alpha", state->alpha, "PNG with a transparent background");

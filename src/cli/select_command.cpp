@@ -42,14 +42,15 @@ nlohmann::json to_json(const Clip& clip, const KeyPoseResult& r, KeyPoseMethod m
   // Beyond the contract: how the answer came about.
   j["analysis_frames"] = r.aspects.frame_count();
   j["analysis_frame_time"] = r.aspects.frame_time;
-  j["reference_frame"] = r.aspects.skipped_reference_frame ? nlohmann::json(*r.aspects.skipped_reference_frame)
-                                                           : nlohmann::json(nullptr);
+  j["reference_frame"] =
+      r.aspects.skipped_reference_frame ? nlohmann::json(*r.aspects.skipped_reference_frame) : nlohmann::json(nullptr);
   if (r.ranking.delta > 0) {
     j["delta"] = r.ranking.delta * r.aspects.frame_time;
     j["gamma"] = r.ranking.gamma * r.aspects.frame_time;
   }
   if (s.overall) {
-    for (AspectKind kind : kAllAspects) j["stress_per_matrix"][aspect_name(kind)] = s.per_matrix[static_cast<int>(kind)];
+    for (AspectKind kind : kAllAspects)
+      j["stress_per_matrix"][aspect_name(kind)] = s.per_matrix[static_cast<int>(kind)];
     j["iterations"] = s.iterations;
     j["converged"] = s.converged;
     j["scalable"] = s.scalable;
@@ -64,7 +65,8 @@ void print_table(const Clip& clip, const KeyPoseResult& r, KeyPoseMethod method)
   if (r.embedding.stress.overall) std::printf(", stress-1 %.4f", *r.embedding.stress.overall);
   if (r.embedding.dims() > 0) std::printf(")");
   if (r.ranking.delta > 0)
-    std::printf(", delta %.3f s, gamma %.3f s", r.ranking.delta * r.aspects.frame_time, r.ranking.gamma * r.aspects.frame_time);
+    std::printf(", delta %.3f s, gamma %.3f s", r.ranking.delta * r.aspects.frame_time,
+                r.ranking.gamma * r.aspects.frame_time);
   std::printf("\n%6s %7s %9s %10s\n", "rank", "frame", "time (s)", "score");
   for (const KeyPose& p : r.poses) std::printf("%6d %7d %9.3f %10.4f\n", p.rank, p.frame, p.time, p.score);
 }
@@ -80,10 +82,8 @@ void run_select(SelectCommand& cmd) {
   const KeyPoseResult result = find_key_poses(clip, options);
   if (!cmd.plot.empty()) write_selection_figure(cmd.plot, clip, {{options.method, &result}});
   if (!cmd.sheet.empty()) write_pose_sheet(cmd.sheet, clip, result);
-  if (cmd.json)
-    std::cout << to_json(clip, result, options.method).dump(2) << "\n";
-  else
-    print_table(clip, result, options.method);
+  if (cmd.json) std::cout << to_json(clip, result, options.method).dump(2) << "\n";
+  else print_table(clip, result, options.method);
 }
 
 }  // namespace
@@ -97,7 +97,8 @@ void add_select_command(CLI::App& app) {
   cmd->add_option("--threshold", state->threshold, "Instead of --poses: pick until the largest r_p falls below T")
       ->check(CLI::PositiveNumber)
       ->excludes(poses);
-  cmd->add_option("--method", state->method, "rmds|mds|classical|pca|raw|uniform|simplify|kmedoids")->capture_default_str();
+  cmd->add_option("--method", state->method, "rmds|mds|classical|pca|raw|uniform|simplify|kmedoids")
+      ->capture_default_str();
   cmd->add_option("--dims", state->key_poses.embedding.dims, "Embedding dimensions (default: chosen from the stress)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--prior", state->key_poses.prior_frames, "File frames to pick first, e.g. --prior 120,340")

@@ -4,8 +4,6 @@
 
 #include "embedding/classical_mds.h"
 
-#include <sys/mman.h>
-
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <algorithm>
@@ -14,6 +12,7 @@
 #include <cstdlib>
 #include <new>
 #include <random>
+#include <sys/mman.h>
 #include <vector>
 
 #include "util/error.h"
@@ -61,12 +60,13 @@ void check_dissimilarity(const Eigen::MatrixXf& m, const std::string& name) {
     const int i = first_bad[static_cast<size_t>(j)];
     if (i < 0) continue;
     const float v = m(i, j);
-    const std::string where = name + ": entry (" + std::to_string(i) + ", " + std::to_string(j) + ") = " + std::to_string(v);
+    const std::string where =
+        name + ": entry (" + std::to_string(i) + ", " + std::to_string(j) + ") = " + std::to_string(v);
     if (!std::isfinite(v)) throw InputError(where + " is not finite");
     if (v < 0.0f) throw InputError(where + " is negative");
     if (i == j) throw InputError(where + ": the diagonal must be 0");
-    throw InputError(where + " but entry (" + std::to_string(j) + ", " + std::to_string(i) + ") = " + std::to_string(m(j, i)) +
-                     ": the matrix must be symmetric");
+    throw InputError(where + " but entry (" + std::to_string(j) + ", " + std::to_string(i) +
+                     ") = " + std::to_string(m(j, i)) + ": the matrix must be symmetric");
   }
 }
 
@@ -74,8 +74,8 @@ void check_dissimilarity(const Eigen::MatrixXf& m, const std::string& name) {
 
 namespace {
 
-constexpr int kTile = 128;            // rows per product tile, fixed whatever the thread count
-constexpr double kResidual = 1e-7;    // Ritz residual, relative to theta_1, that counts as converged
+constexpr int kTile = 128;          // rows per product tile, fixed whatever the thread count
+constexpr double kResidual = 1e-7;  // Ritz residual, relative to theta_1, that counts as converged
 constexpr int kMaxRounds = 200;
 constexpr std::uint64_t kSeed = 0x5eed;
 

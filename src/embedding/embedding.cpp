@@ -33,7 +33,8 @@ void validate(const Aspects& aspects, const EmbeddingOptions& options) {
   if (options.method == EmbeddingMethod::kRaw && options.dims != 0)
     throw InputError("method 'raw' keeps every feature column; dims does not apply (leave it 0)");
   if (!uses_matrices(options.method) && options.affinity.time_window)
-    throw InputError("the time window weighs pairs of frames; method '" + method + "' embeds features, not pair distances");
+    throw InputError("the time window weighs pairs of frames; method '" + method +
+                     "' embeds features, not pair distances");
   if (options.max_iterations < 1) throw InputError("max_iterations must be at least 1");
   if (!(options.tolerance >= 0.0)) throw InputError("tolerance must be >= 0");
   if (options.exact_limit < 2) throw InputError("exact_limit must be at least 2 frames");

@@ -48,15 +48,15 @@ const char* embedding_method_name(EmbeddingMethod method);  // "rmds", "mds", "c
 
 struct EmbeddingOptions {
   EmbeddingMethod method = EmbeddingMethod::kRmds;
-  int dims = 0;                 // 0 = automatic
-  double tolerance = 1e-3;      // SMACOF stops when an iteration lowers stress by less than this
-                                // fraction: within about 2% of the converged stress, in a tenth
-                                // of the iterations
-  int max_iterations = 300;     // SMACOF iterations
-  int exact_limit = 1000;       // frames; above it the scalable scheme runs
-  AffinityOptions affinity{};   // e.g. the time window of Eq. 2 (not for pca and raw)
-  ScalableOptions scalable{};   // the scalable scheme: pairs, landmarks, epochs
-  std::uint64_t seed = 1;       // for the scalable scheme's sampling; results are deterministic
+  int dims = 0;                    // 0 = automatic
+  double tolerance = 1e-3;         // SMACOF stops when an iteration lowers stress by less than this
+                                   // fraction: within about 2% of the converged stress, in a tenth
+                                   // of the iterations
+  int max_iterations = 300;        // SMACOF iterations
+  int exact_limit = 1000;          // frames; above it the scalable scheme runs
+  AffinityOptions affinity{};      // e.g. the time window of Eq. 2 (not for pca and raw)
+  ScalableOptions scalable{};      // the scalable scheme: pairs, landmarks, epochs
+  std::uint64_t seed = 1;          // for the scalable scheme's sampling; results are deterministic
   std::uint64_t restart_seed = 0;  // exact rmds/mds: 0 starts SMACOF from the classical solution;
                                    // any other value from a random configuration drawn from it
                                    // (the same size as the classical one), to check that the

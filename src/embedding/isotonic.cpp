@@ -57,7 +57,8 @@ std::size_t cold(std::span<const double> y, Weight weight, IsotonicPool* pools) 
 // has a mean >= the pool's, i.e. a running sum of w (y - mean) that never falls below 0. Pooling
 // it first is pooling adjacent violators, which in any order reaches the same fit.
 template <class Weight>
-std::size_t warm(std::span<const double> y, Weight weight, std::span<const std::uint32_t> previous, IsotonicPool* pools) {
+std::size_t warm(std::span<const double> y, Weight weight, std::span<const std::uint32_t> previous,
+                 IsotonicPool* pools) {
   Sweep sweep(pools);
   std::size_t begin = 0;
   for (const std::uint32_t end : previous) {
@@ -102,10 +103,8 @@ std::size_t isotonic_regression(std::span<const double> y, std::span<const doubl
   const auto unit = [](std::size_t) { return 1.0; };
   const auto given = [&](std::size_t i) { return weights[i]; };
   std::size_t count;
-  if (previous.empty())
-    count = weights.empty() ? cold(y, unit, pools.data()) : cold(y, given, pools.data());
-  else
-    count = weights.empty() ? warm(y, unit, previous, pools.data()) : warm(y, given, previous, pools.data());
+  if (previous.empty()) count = weights.empty() ? cold(y, unit, pools.data()) : cold(y, given, pools.data());
+  else count = weights.empty() ? warm(y, unit, previous, pools.data()) : warm(y, given, previous, pools.data());
   std::size_t begin = 0;
   for (std::size_t k = 0; k < count && !out.empty(); ++k) {
     std::fill(out.begin() + static_cast<std::ptrdiff_t>(begin), out.begin() + static_cast<std::ptrdiff_t>(pools[k].end),

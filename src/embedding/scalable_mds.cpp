@@ -23,7 +23,9 @@ constexpr int kTileFrames = 256;
 using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // Uniform in [0, n), the same on every standard library (std::uniform_int_distribution is not).
-std::uint32_t uniform(std::mt19937_64& rng, std::uint64_t n) { return static_cast<std::uint32_t>((rng() >> 32) * n >> 32); }
+std::uint32_t uniform(std::mt19937_64& rng, std::uint64_t n) {
+  return static_cast<std::uint32_t>((rng() >> 32) * n >> 32);
+}
 
 // `width` sums over p in [0, count) of body(p, sums), in fixed chunks added in chunk order.
 template <typename Body>
@@ -32,7 +34,8 @@ std::vector<double> chunked_sums(int count, int width, Body&& body) {
   std::vector<double> partial(static_cast<size_t>(chunks) * width, 0.0);
   parallel_for(chunks, [&](int begin, int end) {
     for (int c = begin; c < end; ++c)
-      for (int p = c * kChunk; p < std::min(count, (c + 1) * kChunk); ++p) body(p, &partial[static_cast<size_t>(c) * width]);
+      for (int p = c * kChunk; p < std::min(count, (c + 1) * kChunk); ++p)
+        body(p, &partial[static_cast<size_t>(c) * width]);
   });
   std::vector<double> total(static_cast<size_t>(width), 0.0);
   for (int c = 0; c < chunks; ++c)
@@ -126,7 +129,8 @@ class MeanDistance {
 };
 
 // Step 3, landmarks: rows[l * n + i] = the mean distance of landmark l to frame i.
-std::vector<float> farthest_point_landmarks(const MeanDistance& distance, int n, int count, std::vector<int>& landmarks) {
+std::vector<float> farthest_point_landmarks(const MeanDistance& distance, int n, int count,
+                                            std::vector<int>& landmarks) {
   std::vector<float> rows(static_cast<size_t>(count) * n);
   std::vector<float> nearest(static_cast<size_t>(n), std::numeric_limits<float>::infinity());
   int next = 0;

@@ -27,8 +27,8 @@ using detail::HugeArray;
 using Pair = std::uint32_t;  // a pair's number in the triangle
 using MatrixMap = Eigen::Map<Eigen::MatrixXd, Eigen::Aligned16>;
 
-constexpr int kRowBlocks = 32;  // pieces of the triangle, fixed whatever the thread count
-constexpr int kTile = 128;      // rows per piece of a product with V^+
+constexpr int kRowBlocks = 32;         // pieces of the triangle, fixed whatever the thread count
+constexpr int kTile = 128;             // rows per piece of a product with V^+
 constexpr int kConvergenceWindow = 5;  // iterations over which progress is judged
 
 // The pairs i < j, numbered row by row: row i holds (i, i+1) ... (i, N-1). A matrix's row i of
@@ -37,7 +37,9 @@ constexpr int kConvergenceWindow = 5;  // iterations over which progress is judg
 struct Triangle {
   int n = 0;
   std::size_t pairs() const { return static_cast<std::size_t>(n) * (n - 1) / 2; }
-  std::size_t row_start(int i) const { return static_cast<std::size_t>(i) * (2 * static_cast<std::size_t>(n) - i - 1) / 2; }
+  std::size_t row_start(int i) const {
+    return static_cast<std::size_t>(i) * (2 * static_cast<std::size_t>(n) - i - 1) / 2;
+  }
   const float* row(const Eigen::MatrixXf& m, int i) const { return m.data() + static_cast<std::size_t>(i) * n + i + 1; }
 };
 
@@ -59,13 +61,13 @@ std::uint32_t order_key(float v) { return v == 0.0f ? 0u : std::bit_cast<std::ui
 
 // One matrix of a non-metric fit: its pairs of weight > 0 in the order of its dissimilarities.
 struct Ordinal {
-  int matrix = 0;                                     // index into the caller's span
-  HugeArray<Pair> order;                              // sorted by Delta; runs of ties by current e
+  int matrix = 0;                                         // index into the caller's span
+  HugeArray<Pair> order;                                  // sorted by Delta; runs of ties by current e
   std::vector<std::pair<std::size_t, std::size_t>> ties;  // [begin, end) runs of equal Delta
-  HugeArray<double> weight;                           // w in `order`'s order (general weights only)
-  HugeArray<float> fit;                               // isotonic fit, by pair, before normalisation
-  double norm = 0.0;                                  // sum w fit^2
-  HugeArray<std::uint32_t> ends;                      // the fit's pools, to start the next one from
+  HugeArray<double> weight;                               // w in `order`'s order (general weights only)
+  HugeArray<float> fit;                                   // isotonic fit, by pair, before normalisation
+  double norm = 0.0;                                      // sum w fit^2
+  HugeArray<std::uint32_t> ends;                          // the fit's pools, to start the next one from
   std::size_t pools = 0;
 };
 
@@ -80,9 +82,10 @@ struct FitScratch {
 // + 10 bits, over records key << 32 | pair. Passes where every key has the same digit are
 // skipped (the exponents of a matrix's values span little).
 void sort_pairs(const Triangle& tri, const Eigen::MatrixXf& delta, const HugeArray<float>& w, Ordinal& o) {
-  const std::size_t m = w.size() == 0 ? tri.pairs()
-                                      : static_cast<std::size_t>(std::count_if(w.data(), w.data() + w.size(),
-                                                                               [](float v) { return v > 0.0f; }));
+  const std::size_t m =
+      w.size() == 0
+          ? tri.pairs()
+          : static_cast<std::size_t>(std::count_if(w.data(), w.data() + w.size(), [](float v) { return v > 0.0f; }));
   HugeArray<std::uint64_t> a(m), b(m);
   std::size_t k = 0;
   for (int i = 0; i + 1 < tri.n; ++i) {
@@ -194,7 +197,7 @@ class Smacof {
   Triangle tri_;
   int dims_;
   bool metric_;
-  double norm_;             // N(N-1)/2: sum w dhat^2 of every matrix
+  double norm_;  // N(N-1)/2: sum w dhat^2 of every matrix
   std::vector<int> blocks_;
   std::vector<int> active_;  // the matrices with something to fit
   HugeArray<float> w_;       // by pair; empty when every weight is 1
@@ -360,12 +363,13 @@ void Smacof::fit() {
         if (t + kAhead < m) __builtin_prefetch(e_.data() + o.order[t + kAhead]);
         y[t] = e_[o.order[t]];
       }
-      for (const auto& [first, last] : o.ties) untie(y, o.order.data(), weighted ? o.weight.data() : nullptr, first, last, s.tied);
+      for (const auto& [first, last] : o.ties)
+        untie(y, o.order.data(), weighted ? o.weight.data() : nullptr, first, last, s.tied);
       // The fit goes straight from the pools to the pairs: sum w fit^2 is sum over pools of
       // weight mean^2, and no sorted copy of the fit is written.
       if (o.ends.size() == 0) o.ends = HugeArray<std::uint32_t>(m);
-      o.pools = isotonic_regression({y, m}, weighted ? o.weight.span().first(m) : std::span<const double>{}, {}, s.pools.span(),
-                                    o.ends.span().first(o.pools));
+      o.pools = isotonic_regression({y, m}, weighted ? o.weight.span().first(m) : std::span<const double>{}, {},
+                                    s.pools.span(), o.ends.span().first(o.pools));
       double norm = 0.0;
       std::size_t t = 0;
       for (std::size_t k = 0; k < o.pools; ++k) {
@@ -416,7 +420,8 @@ Eigen::MatrixXd Smacof::guttman(const Eigen::MatrixXd& x) {
     Eigen::ArrayXd ratio(n);
     for (int b = begin; b < end; ++b) {
       // Column 0: sum_j b_ij; column c + 1: sum_j b_ij x_jc.
-      Eigen::Map<Eigen::ArrayXXd> acc(partial_.data() + b * stride, n, d + 1);  // b * stride doubles: not always 16-byte aligned
+      Eigen::Map<Eigen::ArrayXXd> acc(partial_.data() + b * stride, n,
+                                      d + 1);  // b * stride doubles: not always 16-byte aligned
       acc.setZero();
       for (int i = blocks_[b]; i < blocks_[b + 1]; ++i) {
         const int m = n - i - 1;
@@ -571,13 +576,14 @@ SmacofResult smacof(std::span<const Eigen::MatrixXf> dissimilarities, const Eige
   SYNOPSIS_CHECK(n <= 92681);  // pair numbers fit 32 bits
   detail::check_dims(static_cast<int>(initial.cols()), static_cast<int>(n));
   SYNOPSIS_CHECK(initial.rows() == n && initial.allFinite());
-  if (!(options.tolerance >= 0.0)) throw InputError("SMACOF tolerance must be >= 0, not " + std::to_string(options.tolerance));
+  if (!(options.tolerance >= 0.0))
+    throw InputError("SMACOF tolerance must be >= 0, not " + std::to_string(options.tolerance));
   if (options.max_iterations < 1)
     throw InputError("SMACOF needs at least 1 iteration, not " + std::to_string(options.max_iterations));
   if (weights.size() > 0) {
     SYNOPSIS_CHECK(weights.rows() == n && weights.cols() == n);
     SYNOPSIS_CHECK(weights.allFinite() && (weights.array() >= 0.0f).all());
-    SYNOPSIS_CHECK_EQ(weights, weights.transpose());
+    SYNOPSIS_CHECK(weights == weights.transpose());
   }
   Smacof problem(dissimilarities, weights, static_cast<int>(initial.cols()), options.metric);
   return problem.run(initial, options);

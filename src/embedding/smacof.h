@@ -58,7 +58,8 @@
 // parallel; non-metric, per matrix one isotonic regression of P values in its fixed order, the
 // matrices in parallel (each Delta_k is radix-sorted once per call; ties are re-ordered by e in
 // place). Each regression is started from the previous one's pools (isotonic.h): on the real
-// clip about 60% of the values then skip the sweep's element-by-element merging. No allocation of N x N inside the loop.
+// clip about 60% of the values then skip the sweep's element-by-element merging. No allocation of N x N inside the
+// loop.
 //
 // Determinism: work is cut into pieces that depend only on N and K, and every sum is taken piece
 // by piece in a fixed order, so 1 thread or many give the same bytes.
@@ -90,7 +91,7 @@ struct SmacofResult {
   std::vector<double> per_matrix;  // Kruskal stress-1 of each matrix
   std::vector<double> history;     // normalised stress-1 after each iteration
   int iterations = 0;
-  bool converged = false;          // false: stopped at max_iterations
+  bool converged = false;  // false: stopped at max_iterations
 };
 
 // `weights` (N x N) empty = all 1.

@@ -36,9 +36,9 @@ struct StackedFeatures {
 StackedFeatures stacked_features(const Aspects& aspects);
 
 struct PrincipalComponents {
-  Eigen::MatrixXd scores;      // frames x d: the curve
-  Eigen::MatrixXd loadings;    // columns x d, orthonormal
-  Eigen::VectorXd variances;   // every component's variance (1/N), descending; as many as columns
+  Eigen::MatrixXd scores;     // frames x d: the curve
+  Eigen::MatrixXd loadings;   // columns x d, orthonormal
+  Eigen::VectorXd variances;  // every component's variance (1/N), descending; as many as columns
 };
 
 // `x` centred (as stacked_features gives it), 1 <= dims <= x.cols(): a failed SYNOPSIS_CHECK

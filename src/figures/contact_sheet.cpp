@@ -1,9 +1,8 @@
 #include "figures/contact_sheet.h"
 
 #include <OpenImageIO/imageio.h>
-#include <cairo.h>
-
 #include <algorithm>
+#include <cairo.h>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -154,9 +153,10 @@ ContactSheetLayout contact_sheet_layout(int count, const ContactSheetOptions& op
   if (sheet_width(l.columns, l.cell_width) > kMaxSheetSide || sheet_height(l.rows, l.cell_height) > kMaxSheetSide) {
     // The largest boxes of the same aspect that fit both ways.
     const double fit_w = static_cast<double>(kMaxSheetSide - 2 * kMargin + kGutter) / l.columns - kGutter;
-    const double fit_h = l.rows == 0 ? fit_w
-                                     : static_cast<double>(kMaxSheetSide - 2 * kMargin - kTitleHeight + kGutter) / l.rows -
-                                           kCaptionHeight - kGutter;
+    const double fit_h = l.rows == 0
+                             ? fit_w
+                             : static_cast<double>(kMaxSheetSide - 2 * kMargin - kTitleHeight + kGutter) / l.rows -
+                                   kCaptionHeight - kGutter;
     const double aspect = static_cast<double>(options.cell_width) / options.cell_height;
     const double w = std::floor(std::min(fit_w, fit_h * aspect));
     if (w / aspect < kMinCell || w < kMinCell)

@@ -56,11 +56,11 @@ struct SheetBox {
 
 struct ContactSheetLayout {
   int count = 0, columns = 0, rows = 0;
-  int width = 0, height = 0;       // the whole sheet
+  int width = 0, height = 0;            // the whole sheet
   int cell_width = 0, cell_height = 0;  // the image boxes, after any shrinking
-  SheetBox title;                  // the title line
-  std::vector<SheetBox> images;    // one per entry: its image box
-  std::vector<SheetBox> captions;  // one per entry: its caption line, under the image box
+  SheetBox title;                       // the title line
+  std::vector<SheetBox> images;         // one per entry: its image box
+  std::vector<SheetBox> captions;       // one per entry: its caption line, under the image box
 };
 
 ContactSheetLayout contact_sheet_layout(int count, const ContactSheetOptions& options);

@@ -1,8 +1,7 @@
 #include "figures/heatmap.h"
 
-#include <cairo.h>
-
 #include <algorithm>
+#include <cairo.h>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -10,8 +9,8 @@
 #include <numbers>
 #include <vector>
 
-#include "io/figure.h"
 #include "figures/colormap.h"
+#include "io/figure.h"
 #include "io/png.h"
 #include "util/error.h"
 
@@ -35,7 +34,9 @@ float percentile99(const Eigen::MatrixXf& m) {
 
 // The entries [begin, end) that make pixel p of P along an axis of n entries.
 std::pair<int, int> source_range(int p, int n) {
-  if (n >= P) return {static_cast<int>(static_cast<long long>(p) * n / P), static_cast<int>(static_cast<long long>(p + 1) * n / P)};
+  if (n >= P)
+    return {static_cast<int>(static_cast<long long>(p) * n / P),
+            static_cast<int>(static_cast<long long>(p + 1) * n / P)};
   const int i = static_cast<int>((2LL * p + 1) * n / (2LL * P));
   return {i, i + 1};
 }
@@ -108,7 +109,8 @@ std::vector<Tick> time_ticks(int n, const HeatmapTime& time) {
   }
   const long long first = time.first_frame, stride = std::max(1, time.frames_per_sample);
   const long long last = first + (n - 1) * stride;
-  const auto step = static_cast<long long>(std::max(1.0, nice_step(std::max<double>(1, static_cast<double>(last - first)), 6)));
+  const auto step =
+      static_cast<long long>(std::max(1.0, nice_step(std::max<double>(1, static_cast<double>(last - first)), 6)));
   for (long long f = (first + step - 1) / step * step; f <= last; f += step)
     ticks.push_back({pixel(static_cast<double>(f - first) / static_cast<double>(stride)), std::to_string(f)});
   return ticks;

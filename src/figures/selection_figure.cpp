@@ -79,10 +79,12 @@ void write_selection_figure(const std::string& path, const Clip& clip, const std
     plot.rows.push_back(std::move(row));
   }
   for (int f : moment_frames)
-    plot.key_moments.push_back({static_cast<double>(f - aspects.frames.front()) / step, tolerance / aspects.frame_time});
+    plot.key_moments.push_back(
+        {static_cast<double>(f - aspects.frames.front()) / step, tolerance / aspects.frame_time});
   if (first.embedding.dims() >= 2 && first.ranking.smooth_curve.rows() == first.embedding.points.rows()) {
     CurvePanel panel;
-    panel.title = std::string("motion curve of ") + key_pose_method_name(rows.front().method) + " and its smoothed curve";
+    panel.title =
+        std::string("motion curve of ") + key_pose_method_name(rows.front().method) + " and its smoothed curve";
     panel.curve = first.embedding.points;
     panel.smooth = first.ranking.smooth_curve;
     panel.picks = pick_indices(first);

@@ -1,9 +1,8 @@
 #include "figures/selection_plot.h"
 
-#include <cairo.h>
-
 #include <algorithm>
 #include <array>
+#include <cairo.h>
 #include <charconv>
 #include <cmath>
 #include <memory>

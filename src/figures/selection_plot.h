@@ -73,7 +73,7 @@ struct KeyMoment {
 using SelectionPlotTime = HeatmapTime;
 
 struct SelectionPlot {
-  std::string title;                   // e.g. the clip's name
+  std::string title;  // e.g. the clip's name
   SelectionPlotTime time;
   std::vector<SelectionPlotRow> rows;  // at least one, all over the same samples
   std::vector<KeyMoment> key_moments;  // drawn in every row

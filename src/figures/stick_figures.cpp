@@ -1,9 +1,8 @@
 #include "figures/stick_figures.h"
 
-#include <cairo.h>
-
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cairo.h>
 #include <cmath>
 #include <memory>
 #include <numeric>
@@ -20,7 +19,6 @@ using namespace figure;
 
 constexpr double kSideColours[3][3] = {
     {kInk, kInk, kInk}, {31 / 255.0, 119 / 255.0, 180 / 255.0}, {230 / 255.0, 110 / 255.0, 20 / 255.0}};
-
 
 // s centred on x, its ink's vertical middle at y.
 void centred_text(cairo_t* cr, const std::string& s, double x, double y) {

@@ -20,7 +20,8 @@ std::vector<PoseDecision> compose_strobe(std::span<const std::uint64_t> masks, i
                                          int requested, const CompositionOptions& options) {
   if (!(options.opaque_overlap >= 0.0 && options.opaque_overlap <= 1.0))
     throw InputError("strobe: the opaque overlap limit must be in [0, 1]");
-  if (!(options.hide_limit >= 0.0 && options.hide_limit <= 1.0)) throw InputError("strobe: the hide limit must be in [0, 1]");
+  if (!(options.hide_limit >= 0.0 && options.hide_limit <= 1.0))
+    throw InputError("strobe: the hide limit must be in [0, 1]");
   if (options.extra_poses < 0) throw InputError("strobe: extra poses must be >= 0");
   SYNOPSIS_CHECK(width > 0 && height > 0 && masks.size() == static_cast<size_t>(width) * static_cast<size_t>(height));
   SYNOPSIS_CHECK(candidates >= 1 && candidates <= 64 && requested >= 1 && requested <= candidates);
@@ -32,7 +33,8 @@ std::vector<PoseDecision> compose_strobe(std::span<const std::uint64_t> masks, i
       const size_t i = static_cast<size_t>(std::countr_zero(bits));
       SYNOPSIS_CHECK(i < n);
       ++area[i];
-      for (std::uint64_t other = m; other != 0; other &= other - 1) ++shared[i * n + static_cast<size_t>(std::countr_zero(other))];
+      for (std::uint64_t other = m; other != 0; other &= other - 1)
+        ++shared[i * n + static_cast<size_t>(std::countr_zero(other))];
     }
 
   std::vector<PoseDecision> out(n);
@@ -54,7 +56,8 @@ std::vector<PoseDecision> compose_strobe(std::span<const std::uint64_t> masks, i
     const bool free_space = d.overlap <= options.opaque_overlap;
     const bool buries = d.hides > options.hide_limit;
     if (i == 0) d.state = PoseState::kOpaque;
-    else if (static_cast<int>(i) < requested) d.state = buries ? PoseState::kLeftOut : free_space ? PoseState::kOpaque : PoseState::kGhost;
+    else if (static_cast<int>(i) < requested)
+      d.state = buries ? PoseState::kLeftOut : free_space ? PoseState::kOpaque : PoseState::kGhost;
     else if (free_space && !buries && extras < options.extra_poses) {
       d.state = PoseState::kOpaque;
       ++extras;

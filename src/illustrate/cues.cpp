@@ -92,7 +92,8 @@ std::vector<PageMark> path_marks(const std::vector<Eigen::Vector3f>& path, float
   // Towards the eye across the floor (for perspective, along the point's own azimuth, so a dot
   // stays under its figure in the picture).
   const auto towards = [&](const Eigen::Vector3f& p) {
-    Eigen::Vector3f d = camera.projection == Camera::Projection::kOrthographic ? Eigen::Vector3f(-camera.forward) : Eigen::Vector3f(camera.eye - p);
+    Eigen::Vector3f d = camera.projection == Camera::Projection::kOrthographic ? Eigen::Vector3f(-camera.forward)
+                                                                               : Eigen::Vector3f(camera.eye - p);
     d.y() = 0.0f;
     return d.norm() < 1e-4f ? Eigen::Vector3f::Zero() : Eigen::Vector3f(d.normalized() * lead);
   };
@@ -127,13 +128,15 @@ std::vector<PageMark> path_marks(const std::vector<Eigen::Vector3f>& path, float
   for (const Eigen::Vector3f& dot : style.dots)
     if (style.line && seen(dot, &q)) marks.push_back(marker(q, 2.2 * width, style.colour, "", rect));
   const double radius = std::max(5.0, rect.height / 36.0);
-  if (!style.start_label.empty() && !line.empty()) marks.push_back(marker(line.front(), radius, style.colour, style.start_label, rect));
-  if (!style.end_label.empty() && !line.empty()) marks.push_back(marker(line.back(), radius, style.end_colour, style.end_label, rect));
+  if (!style.start_label.empty() && !line.empty())
+    marks.push_back(marker(line.front(), radius, style.colour, style.start_label, rect));
+  if (!style.end_label.empty() && !line.empty())
+    marks.push_back(marker(line.back(), radius, style.end_colour, style.end_label, rect));
   return marks;
 }
 
-std::vector<PageMark> overview_marks(const std::vector<Eigen::Vector3f>& path, const std::vector<size_t>& segment_starts,
-                                     const PageRect& rect, float min_span) {
+std::vector<PageMark> overview_marks(const std::vector<Eigen::Vector3f>& path,
+                                     const std::vector<size_t>& segment_starts, const PageRect& rect, float min_span) {
   SYNOPSIS_CHECK(!path.empty() && !segment_starts.empty() && segment_starts.front() == 0);
   // Seen from above: x to the right, z down the page (a right-handed view from +y, not a mirror).
   Eigen::Vector2d low(path.front().x(), path.front().z()), high = low;
@@ -148,13 +151,17 @@ std::vector<PageMark> overview_marks(const std::vector<Eigen::Vector3f>& path, c
   high += grow;
   const Eigen::Vector2d span = (high - low).cwiseMax(1e-6);
   const double scale = std::min(room.x() / span.x(), room.y() / span.y());
-  const Eigen::Vector2d offset = Eigen::Vector2d(rect.x, rect.y) + Eigen::Vector2d::Constant(margin) + 0.5 * (room - scale * span);
-  const auto at = [&](const Eigen::Vector3f& p) { return Eigen::Vector2d(offset + scale * (Eigen::Vector2d(p.x(), p.z()) - low)); };
+  const Eigen::Vector2d offset =
+      Eigen::Vector2d(rect.x, rect.y) + Eigen::Vector2d::Constant(margin) + 0.5 * (room - scale * span);
+  const auto at = [&](const Eigen::Vector3f& p) {
+    return Eigen::Vector2d(offset + scale * (Eigen::Vector2d(p.x(), p.z()) - low));
+  };
   const double width = std::max(2.0, rect.height / 110.0);
   std::vector<PageMark> marks, labels;
   for (size_t s = 0; s < segment_starts.size(); ++s) {
     const size_t begin = segment_starts[s];
-    const size_t end = s + 1 < segment_starts.size() ? segment_starts[s + 1] : path.size() - 1;  // shares its last point
+    const size_t end =
+        s + 1 < segment_starts.size() ? segment_starts[s + 1] : path.size() - 1;  // shares its last point
     std::vector<Eigen::Vector2d> line;
     for (size_t i = begin; i <= end; ++i) line.push_back(at(path[i]));
     line = thin(line, 1.5 * width);

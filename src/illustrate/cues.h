@@ -27,9 +27,9 @@
 #include <string>
 #include <vector>
 
-#include "render/page.h"
 #include "motion/clip.h"
 #include "render/camera.h"
+#include "render/page.h"
 #include "rig/mesh.h"
 
 namespace synopsis {
@@ -51,11 +51,11 @@ float track_lead(const Camera& camera, std::span<const TriangleMesh> meshes);
 
 struct PathStyle {
   Eigen::Vector3f colour{0.25f, 0.25f, 0.28f};
-  bool arrow = true;               // arrowhead at the end
-  bool line = true;                // false: a straight arrow from the first dot to the last
+  bool arrow = true;                  // arrowhead at the end
+  bool line = true;                   // false: a straight arrow from the first dot to the last
   std::vector<Eigen::Vector3f> dots;  // world points (on the path) marked with a dot
-  std::string start_label;         // a numbered marker at the start ("" = none)
-  std::string end_label;           // and at the end
+  std::string start_label;            // a numbered marker at the start ("" = none)
+  std::string end_label;              // and at the end
   Eigen::Vector3f end_colour{0.25f, 0.25f, 0.28f};
 };
 
@@ -67,7 +67,7 @@ std::vector<PageMark> path_marks(const std::vector<Eigen::Vector3f>& path, float
 // The top-down map: `path` (the whole clip on the floor) cut at segment_starts (indices into
 // path, ascending, the first 0), fitted into rect with a margin. The map spans at least
 // `min_span` world units, so a clip that stays in place draws as the small scribble it is.
-std::vector<PageMark> overview_marks(const std::vector<Eigen::Vector3f>& path, const std::vector<size_t>& segment_starts,
-                                     const PageRect& rect, float min_span);
+std::vector<PageMark> overview_marks(const std::vector<Eigen::Vector3f>& path,
+                                     const std::vector<size_t>& segment_starts, const PageRect& rect, float min_span);
 
 }  // namespace synopsis

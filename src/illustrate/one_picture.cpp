@@ -1,16 +1,14 @@
-#include "illustrate/styles.h"
-
 #include <algorithm>
 #include <cmath>
 
 #include "illustrate/cues.h"
 #include "illustrate/expanded_layout.h"
+#include "illustrate/styles.h"
 #include "render/renderer.h"
 
 namespace synopsis {
 
 namespace {
-
 
 // The silhouettes of every candidate from one cheap pass. The pass has a fixed width, so what is
 // decided from it does not depend on the size of the final picture.
@@ -24,7 +22,10 @@ struct Probe {
 
 Probe probe_pass(const StyleInputs& in, const Clip& clip, const std::vector<KeyPose>& poses, const StrobeLook& look,
                  const StylePlan& plan) {
-  const PictureSettings probe{kProbeWidth, std::max(8, static_cast<int>(std::lround(static_cast<double>(plan.height) * kProbeWidth / plan.width))), 1, false};
+  const PictureSettings probe{
+      kProbeWidth,
+      std::max(8, static_cast<int>(std::lround(static_cast<double>(plan.height) * kProbeWidth / plan.width))), 1,
+      false};
   Probe p;
   StrobeSetup setup;
   setup.props = in.props;
@@ -51,7 +52,8 @@ std::vector<Eigen::Vector3f> expand(const Probe& p, const std::vector<KeyPose>& 
       placed.push_back(i);
     }
   std::vector<Eigen::Vector3f> shifts(poses.size(), Eigen::Vector3f::Zero());
-  report->overlap_before = measure_overlap(p.masks, p.frame.width, p.frame.height, static_cast<int>(poses.size())).total;
+  report->overlap_before =
+      measure_overlap(p.masks, p.frame.width, p.frame.height, static_cast<int>(poses.size())).total;
   if (ellipses.size() < 2) return shifts;
   LayoutOptions options;
   options.horizontal_only = true;
@@ -73,7 +75,8 @@ std::vector<Eigen::Vector3f> expand(const Probe& p, const std::vector<KeyPose>& 
 
 }  // namespace
 
-OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan) {
+OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const StyleRequest& request,
+                              const StylePlan& plan) {
   OnePicture out;
   KeyPoseOptions options = request.selection;
   options.selection.poses = plan.poses;
@@ -116,7 +119,8 @@ OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const Sty
     setup.track = floor_path(clip, first, last, 0.0f);
   }
   const PictureSettings settings{plan.width, plan.height, plan.spp, request.outline};
-  RenderedStrobe picture = render_strobe(clip, shown, in.rig, request.look, settings, in.materials, std::move(setup), in.tally.on_tile());
+  RenderedStrobe picture =
+      render_strobe(clip, shown, in.rig, request.look, settings, in.materials, std::move(setup), in.tally.on_tile());
   out.stats += picture.frame.stats;
   if (out.layout) out.layout->overlap_after = picture.report.total_overlap;
   out.panel.rect = {0, 0, picture.frame.width, picture.frame.height};
@@ -132,7 +136,8 @@ std::vector<PageMark> pose_cues(const Clip& clip, const PanelResult& panel, cons
   const float floor = s.world.floor.height;
   std::vector<size_t> by_time(s.poses.size());
   for (size_t i = 0; i < by_time.size(); ++i) by_time[i] = i;
-  std::stable_sort(by_time.begin(), by_time.end(), [&](size_t a, size_t b) { return s.poses[a].frame < s.poses[b].frame; });
+  std::stable_sort(by_time.begin(), by_time.end(),
+                   [&](size_t a, size_t b) { return s.poses[a].frame < s.poses[b].frame; });
   PathStyle style;
   style.line = request.trajectory;
   style.arrow = request.arrow;
@@ -149,7 +154,8 @@ std::vector<PageMark> pose_cues(const Clip& clip, const PanelResult& panel, cons
   return path_marks(path, track_lead(s.camera, meshes), s.camera, panel.rect, style);
 }
 
-StyleResult render_picture_page(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan) {
+StyleResult render_picture_page(const StyleInputs& in, const Clip& clip, const StyleRequest& request,
+                                const StylePlan& plan) {
   in.tally.expect(static_cast<std::int64_t>(plan.width) * plan.height);
   OnePicture one = render_one_picture(in, clip, request, plan);
   StyleResult out;

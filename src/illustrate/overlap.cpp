@@ -26,7 +26,8 @@ OverlapReport measure_overlap(std::span<const std::uint64_t> masks, int width, i
       for (std::uint64_t bits = m; bits != 0; bits &= bits - 1) {
         const size_t i = static_cast<size_t>(std::countr_zero(bits));
         ++out.silhouettes[i].pixels;
-        box[i] = {std::min(box[i][0], x), std::min(box[i][1], y), std::max(box[i][2], x + 1), std::max(box[i][3], y + 1)};
+        box[i] = {std::min(box[i][0], x), std::min(box[i][1], y), std::max(box[i][2], x + 1),
+                  std::max(box[i][3], y + 1)};
         for (std::uint64_t later = bits & (bits - 1); later != 0; later &= later - 1)
           ++shared[i * n + static_cast<size_t>(std::countr_zero(later))];
       }

@@ -22,7 +22,9 @@ PageText line_in(const PixelRect& box, std::string text, double size, bool bold,
   t.bold = bold;
   t.align = align_of(align);
   const double pad = align == TextAlign::kLeft ? 0.25 * size : 0.0;
-  t.x = align == TextAlign::kLeft ? box.x + pad : align == TextAlign::kCentre ? box.x + 0.5 * box.width : box.x + box.width - 0.25 * size;
+  t.x = align == TextAlign::kLeft     ? box.x + pad
+        : align == TextAlign::kCentre ? box.x + 0.5 * box.width
+                                      : box.x + box.width - 0.25 * size;
   t.y = box.y + 0.5 * box.height + 0.36 * size;
   t.clip = PageRect{box.x, box.y, box.width, box.height};
   return t;

@@ -23,12 +23,14 @@ std::vector<Camera> panel_cameras(const Clip& clip, const std::vector<KeyPose>& 
   // The cue runs on the floor in front of the figures (cues.h): each panel frames its pose's dot
   // there too, so the path is in the picture whatever the panel's shape.
   Eigen::Vector3f towards(-view.camera.forward.x(), 0.0f, -view.camera.forward.z());
-  towards = towards.norm() > 1e-4f ? Eigen::Vector3f(towards.normalized() * track_lead(view.camera, meshes)) : Eigen::Vector3f::Zero();
+  towards = towards.norm() > 1e-4f ? Eigen::Vector3f(towards.normalized() * track_lead(view.camera, meshes))
+                                   : Eigen::Vector3f::Zero();
   std::vector<float> centres;
   request.points.clear();
   for (const TriangleMesh& mesh : meshes) {
     float low = std::numeric_limits<float>::infinity(), high = -low;
-    for (const Eigen::Vector3f& v : mesh.positions) low = std::min(low, right.dot(v)), high = std::max(high, right.dot(v));
+    for (const Eigen::Vector3f& v : mesh.positions)
+      low = std::min(low, right.dot(v)), high = std::max(high, right.dot(v));
     const float centre = 0.5f * (low + high);
     centres.push_back(centre);
     for (const Eigen::Vector3f& v : mesh.positions) request.points.push_back(v - centre * right);

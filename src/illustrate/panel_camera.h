@@ -15,8 +15,8 @@
 // Sliding the camera by the same vector the pose was moved by gives exactly the stacked view,
 // for orthographic and perspective cameras alike. A perspective view centres the stack in angle,
 // not each pose, so each camera is then slid on until its pose's image is centred across the
-// panel (exact for orthographic, to first order for perspective; the scale does not change). A scene with a fixed camera (eye and target)
-// keeps it in every panel: the user chose the view.
+// panel (exact for orthographic, to first order for perspective; the scale does not change). A scene with a fixed
+// camera (eye and target) keeps it in every panel: the user chose the view.
 //
 // Errors: InputError from framing.h (e.g. poses that span no area); SYNOPSIS_CHECK for meshes not
 // one per pose.

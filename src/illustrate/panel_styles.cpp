@@ -33,14 +33,16 @@ PageRect page_rect(const PixelRect& r) { return {r.x, r.y, r.width, r.height}; }
 
 }  // namespace
 
-StyleResult render_pose_panels(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan) {
+StyleResult render_pose_panels(const StyleInputs& in, const Clip& clip, const StyleRequest& request,
+                               const StylePlan& plan) {
   StyleResult out;
   SYNOPSIS_CHECK(plan.layout.has_value());
   const PageTemplate& layout = *plan.layout;
   PagePlacement placement = place_page(layout, plan.width, plan.height);
   if (plan.style != Style::kPanels) {  // rounding each edge can leave a panel a pixel narrower: one size for all
     int w = placement.panels.front().image.width, h = placement.panels.front().image.height;
-    for (const PanelPlace& place : placement.panels) w = std::min(w, place.image.width), h = std::min(h, place.image.height);
+    for (const PanelPlace& place : placement.panels)
+      w = std::min(w, place.image.width), h = std::min(h, place.image.height);
     for (PanelPlace& place : placement.panels) place.image.width = w, place.image.height = h;
   }
 
@@ -48,7 +50,8 @@ StyleResult render_pose_panels(const StyleInputs& in, const Clip& clip, const St
   selection.selection.poses = plan.poses;
   out.key_poses = find_key_poses(clip, selection);
   std::vector<KeyPose> by_time = out.key_poses.poses;
-  std::stable_sort(by_time.begin(), by_time.end(), [](const KeyPose& a, const KeyPose& b) { return a.frame < b.frame; });
+  std::stable_sort(by_time.begin(), by_time.end(),
+                   [](const KeyPose& a, const KeyPose& b) { return a.frame < b.frame; });
   const std::vector<int> shows = pose_of_panel(plan, by_time);
   std::vector<int> frames;
   for (const KeyPose& k : by_time) frames.push_back(k.frame);
@@ -67,7 +70,8 @@ StyleResult render_pose_panels(const StyleInputs& in, const Clip& clip, const St
   std::set<std::tuple<int, int, int>> renders;  // (pose, width, height): what will be rendered
   std::int64_t pixels = 0;
   for (size_t k = 0; k < placement.panels.size(); ++k)
-    if (const int t = shows[k]; t >= 0 && renders.emplace(t, placement.panels[k].image.width, placement.panels[k].image.height).second)
+    if (const int t = shows[k];
+        t >= 0 && renders.emplace(t, placement.panels[k].image.width, placement.panels[k].image.height).second)
       pixels += static_cast<std::int64_t>(placement.panels[k].image.width) * placement.panels[k].image.height;
   in.tally.expect(pixels);
   std::map<std::pair<int, int>, std::vector<Camera>> cameras;  // by panel size
@@ -79,7 +83,8 @@ StyleResult render_pose_panels(const StyleInputs& in, const Clip& clip, const St
     const PageRect rect = page_rect(place.image);
     std::vector<Camera>& shot = cameras[{rect.width, rect.height}];
     if (shot.empty())
-      shot = panel_cameras(clip, by_time, meshes, request.look.camera, static_cast<float>(rect.width) / static_cast<float>(rect.height), dots);
+      shot = panel_cameras(clip, by_time, meshes, request.look.camera,
+                           static_cast<float>(rect.width) / static_cast<float>(rect.height), dots);
     PanelResult panel;
     panel.rect = rect;
     Frame frame;
@@ -97,8 +102,8 @@ StyleResult render_pose_panels(const StyleInputs& in, const Clip& clip, const St
       setup.camera = shot[static_cast<size_t>(t)];
       setup.floor_height = floor;
       setup.opaque = {true};
-      RenderedStrobe picture =
-          render_strobe(clip, {by_time[static_cast<size_t>(t)]}, in.rig, request.look, one, in.materials, std::move(setup), in.tally.on_tile());
+      RenderedStrobe picture = render_strobe(clip, {by_time[static_cast<size_t>(t)]}, in.rig, request.look, one,
+                                             in.materials, std::move(setup), in.tally.on_tile());
       out.stats += picture.frame.stats;
       rendered[key] = out.panels.size();
       panel.scene = std::move(picture.scene);
@@ -112,12 +117,14 @@ StyleResult render_pose_panels(const StyleInputs& in, const Clip& clip, const St
       style.line = true;
       style.arrow = request.arrow;
       style.dots = {path[static_cast<size_t>(frames[static_cast<size_t>(t)] - frames.front())]};
-      const std::vector<PageMark> cues = path_marks(path, track_lead(shot[static_cast<size_t>(t)], meshes), shot[static_cast<size_t>(t)], rect, style);
+      const std::vector<PageMark> cues =
+          path_marks(path, track_lead(shot[static_cast<size_t>(t)], meshes), shot[static_cast<size_t>(t)], rect, style);
       out.page.marks.insert(out.page.marks.end(), cues.begin(), cues.end());
     }
     const KeyPose& pose = by_time[static_cast<size_t>(t)];
-    add_caption(place, {clip.path, pose.frame, pose.time, pose.rank, static_cast<int>(k) + 1,
-                        static_cast<int>(placement.panels.size()), style_name(plan.style)},
+    add_caption(place,
+                {clip.path, pose.frame, pose.time, pose.rank, static_cast<int>(k) + 1,
+                 static_cast<int>(placement.panels.size()), style_name(plan.style)},
                 layout.caption, &out.page);
     out.panels.push_back(std::move(panel));
   }

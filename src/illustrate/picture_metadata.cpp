@@ -17,14 +17,15 @@ std::vector<int> pose_values(const StrobeReport& report, int PoseReport::*field)
 }
 
 ImageMetadata picture_metadata(const RenderJobResult& r, const std::string& clip, const ImageMetadata& extra) {
-  const std::vector<int> frames = pose_values(r.report, &PoseReport::frame), ranks = pose_values(r.report, &PoseReport::rank);
+  const std::vector<int> frames = pose_values(r.report, &PoseReport::frame),
+                         ranks = pose_values(r.report, &PoseReport::rank);
   ImageMetadata m = {{"synopsis:clip", clip},
                      {"synopsis:style", style_name(r.plan.style)},
                      {"synopsis:frames", list_text(frames)},
                      {"synopsis:ranks", list_text(ranks)}};
   m.insert(m.end(), extra.begin(), extra.end());
-  m.emplace_back("ImageDescription", std::filesystem::path(clip).filename().string() + ": " + std::to_string(frames.size()) +
-                                         " key poses, frames " + list_text(frames));
+  m.emplace_back("ImageDescription", std::filesystem::path(clip).filename().string() + ": " +
+                                         std::to_string(frames.size()) + " key poses, frames " + list_text(frames));
   return m;
 }
 

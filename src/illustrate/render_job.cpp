@@ -82,8 +82,9 @@ RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspec
   r.clip = load_clip(spec.clip, load);
   const MaterialLibrary materials = spec.materials.empty() ? default_materials() : read_material_file(spec.materials);
   const std::vector<TriangleMesh> props = load_props(spec);
-  r.rig = std::make_unique<Rig>(spec.rig.kind == RigSpec::Kind::kObj ? bind_obj_mesh(spec.rig.mesh, r.clip.skeleton, {spec.rig.map})
-                                                                     : make_mannequin(r.clip.skeleton));
+  r.rig = std::make_unique<Rig>(spec.rig.kind == RigSpec::Kind::kObj
+                                    ? bind_obj_mesh(spec.rig.mesh, r.clip.skeleton, {spec.rig.map})
+                                    : make_mannequin(r.clip.skeleton));
   PixelTally tally(progress);
   const StyleInputs in{*r.rig, materials, props, tally};
   const StyleRequest request = style_request(spec, aspects);

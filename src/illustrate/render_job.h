@@ -47,13 +47,13 @@
 
 #include "aspects/aspects.h"
 #include "illustrate/composition.h"
-#include "render/page.h"
-#include "motion/segmentation.h"
 #include "illustrate/strobe.h"
 #include "illustrate/style_plan.h"
 #include "motion/clip.h"
+#include "motion/segmentation.h"
 #include "pipeline/key_poses.h"
 #include "render/frame.h"
+#include "render/page.h"
 #include "rig/skinning.h"
 #include "scene/scene_file.h"
 
@@ -66,19 +66,19 @@ struct ExpandedLayoutReport {
 
 // One rendered panel of the page.
 struct PanelResult {
-  PageRect rect;          // its place on the page (the whole page for one-picture styles)
-  StrobeScene scene;      // what it shows, by rank
-  StrobeReport report;    // measured in its own pixels
+  PageRect rect;        // its place on the page (the whole page for one-picture styles)
+  StrobeScene scene;    // what it shows, by rank
+  StrobeReport report;  // measured in its own pixels
 };
 
 struct RenderJobResult {
   Clip clip;
-  SceneSpec scene;                      // as asked
-  StylePlan plan;                       // as rendered: the style's decisions (style_plan.h)
-  KeyPoseResult key_poses;              // every candidate (strobe: K + extra_poses); segments: none
-  std::vector<PoseDecision> decisions;  // strobe and thumbnail: one per candidate; otherwise empty
+  SceneSpec scene;                             // as asked
+  StylePlan plan;                              // as rendered: the style's decisions (style_plan.h)
+  KeyPoseResult key_poses;                     // every candidate (strobe: K + extra_poses); segments: none
+  std::vector<PoseDecision> decisions;         // strobe and thumbnail: one per candidate; otherwise empty
   std::optional<ExpandedLayoutReport> layout;  // expanded only
-  std::vector<ClipSegment> segments;    // segments only, one per segment panel
+  std::vector<ClipSegment> segments;           // segments only, one per segment panel
   std::unique_ptr<Rig> rig;
   std::vector<PanelResult> panels;
   Page page;            // what is written: the panels' frames, borders, captions, cues

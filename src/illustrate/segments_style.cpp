@@ -42,7 +42,8 @@ void to_file_frames(int first, double frame_time, PanelResult* panel, Frame* fra
 
 }  // namespace
 
-StyleResult render_segments(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan) {
+StyleResult render_segments(const StyleInputs& in, const Clip& clip, const StyleRequest& request,
+                            const StylePlan& plan) {
   StyleResult out;
   SegmentationOptions options;
   options.max_segments = plan.max_segments;
@@ -64,7 +65,8 @@ StyleResult render_segments(const StyleInputs& in, const Clip& clip, const Style
 
   std::int64_t pixels = 0;
   for (int s = 0; s < count; ++s)
-    pixels += static_cast<std::int64_t>(placement.panels[static_cast<size_t>(s)].image.width) * placement.panels[static_cast<size_t>(s)].image.height;
+    pixels += static_cast<std::int64_t>(placement.panels[static_cast<size_t>(s)].image.width) *
+              placement.panels[static_cast<size_t>(s)].image.height;
   in.tally.expect(pixels);
   std::vector<Eigen::Vector3f> whole;
   std::vector<size_t> starts;
@@ -107,9 +109,9 @@ StyleResult render_segments(const StyleInputs& in, const Clip& clip, const Style
       style.end_colour = segment_colour(s + 1);
     }
     for (const KeyPose& p : shown.poses) style.dots.push_back(full[static_cast<size_t>(p.frame)]);
-    const std::vector<PageMark> cues =
-        path_marks(path, track_lead(shown.camera, std::span<const TriangleMesh>(shown.meshes.data(), shown.poses.size())),
-                   shown.camera, rect, style);
+    const std::vector<PageMark> cues = path_marks(
+        path, track_lead(shown.camera, std::span<const TriangleMesh>(shown.meshes.data(), shown.poses.size())),
+        shown.camera, rect, style);
     out.page.marks.insert(out.page.marks.end(), cues.begin(), cues.end());
 
     to_file_frames(seg.first, dt, &one.panel, &one.frame);
@@ -122,13 +124,17 @@ StyleResult render_segments(const StyleInputs& in, const Clip& clip, const Style
   const PageRect rect{map.image.x, map.image.y, map.image.width, map.image.height};
   // At least two body heights across: a path that barely moves is not blown up into a scribble.
   float low = std::numeric_limits<float>::infinity(), high = -low;
-  for (const Eigen::Vector3f& v : out.panels.front().scene.meshes.front().positions) low = std::min(low, v.y()), high = std::max(high, v.y());
+  for (const Eigen::Vector3f& v : out.panels.front().scene.meshes.front().positions)
+    low = std::min(low, v.y()), high = std::max(high, v.y());
   const std::vector<PageMark> marks = overview_marks(whole, starts, rect, 2.0f * (high - low));
   out.page.marks.insert(out.page.marks.end(), marks.begin(), marks.end());
   PageMark frame;
   frame.kind = PageMark::Kind::kLine;
-  frame.points = {{rect.x, rect.y}, {rect.x + rect.width, rect.y}, {rect.x + rect.width, rect.y + rect.height},
-                  {rect.x, rect.y + rect.height}, {rect.x, rect.y}};
+  frame.points = {{rect.x, rect.y},
+                  {rect.x + rect.width, rect.y},
+                  {rect.x + rect.width, rect.y + rect.height},
+                  {rect.x, rect.y + rect.height},
+                  {rect.x, rect.y}};
   frame.width = layout.border.width;
   frame.colour = layout.border.colour;
   out.page.marks.push_back(frame);

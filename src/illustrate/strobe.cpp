@@ -26,7 +26,8 @@ float lowest(const TriangleMesh& mesh) {
 
 }  // namespace
 
-float strobe_floor_height(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes) {
+float strobe_floor_height(const Clip& clip, const std::vector<KeyPose>& poses,
+                          const std::vector<TriangleMesh>& meshes) {
   const std::vector<Eigen::Vector3d> joints = joint_positions(clip.skeleton, clip.motion);
   const int j = clip.skeleton.joint_count();
   double clip_low = std::numeric_limits<double>::infinity(), key_low = clip_low;
@@ -50,16 +51,17 @@ Eigen::Vector3f light_direction(const Camera& camera, const LightSpec& light) {
   const Eigen::Vector3f right = camera.right().normalized();
   const double a = light.azimuth * kPi / 180.0, e = light.elevation * kPi / 180.0;
   const Eigen::Vector3f level = static_cast<float>(std::cos(a)) * towards + static_cast<float>(std::sin(a)) * right;
-  return (static_cast<float>(std::cos(e)) * level + static_cast<float>(std::sin(e)) * Eigen::Vector3f::UnitY()).normalized();
+  return (static_cast<float>(std::cos(e)) * level + static_cast<float>(std::sin(e)) * Eigen::Vector3f::UnitY())
+      .normalized();
 }
-
 
 }  // namespace
 
-FramingRequest strobe_framing(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes,
-                              const CameraSpec& c, float aspect) {
+FramingRequest strobe_framing(const Clip& clip, const std::vector<KeyPose>& poses,
+                              const std::vector<TriangleMesh>& meshes, const CameraSpec& c, float aspect) {
   FramingRequest request;
-  for (const TriangleMesh& m : meshes) request.points.insert(request.points.end(), m.positions.begin(), m.positions.end());
+  for (const TriangleMesh& m : meshes)
+    request.points.insert(request.points.end(), m.positions.begin(), m.positions.end());
   int first = poses.front().frame, last = first;
   for (const KeyPose& p : poses) first = std::min(first, p.frame), last = std::max(last, p.frame);
   Eigen::Vector3d facing = Eigen::Vector3d::Zero();
@@ -149,9 +151,10 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
   for (TriangleMesh& prop : props) s.meshes.push_back(std::move(prop));
   if (setup.camera) s.camera = *setup.camera;
   else if (const std::optional<Camera> fixed = fixed_camera(look.camera)) s.camera = *fixed;
-  else s.camera = frame_track(strobe_framing(clip, poses, s.meshes, look.camera, static_cast<float>(picture.width) / static_cast<float>(picture.height)),
-                               setup.track, floor_y,
-                               std::span<const TriangleMesh>(s.meshes.data(), poses.size()));
+  else
+    s.camera = frame_track(strobe_framing(clip, poses, s.meshes, look.camera,
+                                          static_cast<float>(picture.width) / static_cast<float>(picture.height)),
+                           setup.track, floor_y, std::span<const TriangleMesh>(s.meshes.data(), poses.size()));
 
   World& w = s.world;
   for (size_t i = 0; i < s.meshes.size(); ++i) {
@@ -196,9 +199,9 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
   return s;
 }
 
-RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const StrobeLook& look,
-                             const PictureSettings& picture, const MaterialLibrary& materials, StrobeSetup setup,
-                             const std::function<void(int)>& on_tile) {
+RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig,
+                             const StrobeLook& look, const PictureSettings& picture, const MaterialLibrary& materials,
+                             StrobeSetup setup, const std::function<void(int)>& on_tile) {
   RenderedStrobe r;
   r.scene = build_strobe(clip, poses, rig, look, picture, materials, std::move(setup));
   r.scene.options.on_tile = on_tile;
@@ -226,11 +229,13 @@ StrobeReport measure_strobe(const StrobeScene& scene, const Frame& frame) {
     const KeyPose& p = scene.poses[static_cast<size_t>(i)];
     const Silhouette& s = overlap.silhouettes[static_cast<size_t>(i)];
     const std::optional<PoseEllipse> e = ellipse_of(overlap_masks, frame.width, frame.height, i);
-    r.poses.push_back({0, p.rank, p.frame, p.time, scene.world.instances[static_cast<size_t>(i)].opacity, s.bbox, s.coverage, e});
+    r.poses.push_back(
+        {0, p.rank, p.frame, p.time, scene.world.instances[static_cast<size_t>(i)].opacity, s.bbox, s.coverage, e});
   }
   r.total_overlap = overlap.total;
   for (const PairOverlap& o : overlap.pairs)
-    r.pairs.push_back({scene.poses[static_cast<size_t>(o.a)].rank, scene.poses[static_cast<size_t>(o.b)].rank, o.fraction});
+    r.pairs.push_back(
+        {scene.poses[static_cast<size_t>(o.a)].rank, scene.poses[static_cast<size_t>(o.b)].rank, o.fraction});
   return r;
 }
 

@@ -63,8 +63,8 @@ struct StrobeScene {
   StrobeScene(const StrobeScene&) = delete;
   StrobeScene& operator=(const StrobeScene&) = delete;
 
-  std::vector<KeyPose> poses;        // by rank
-  std::vector<TriangleMesh> meshes;  // poses, then props; World instances point into it
+  std::vector<KeyPose> poses;           // by rank
+  std::vector<TriangleMesh> meshes;     // poses, then props; World instances point into it
   std::vector<Eigen::Vector3f> shifts;  // StrobeSetup::shifts: empty, or how far each pose moved
   World world;
   Camera camera;
@@ -75,7 +75,7 @@ struct StrobeScene {
 struct PictureSettings {
   int width = 0, height = 0;  // pixels
   int spp = 16;
-  bool outline = true;        // the ink pass
+  bool outline = true;  // the ink pass
 };
 
 // What a picture adds to the scene's rules. The multi-panel styles give every panel the same
@@ -101,8 +101,8 @@ float strobe_floor_height(const Clip& clip, const std::vector<KeyPose>& poses, c
 std::optional<Camera> fixed_camera(const CameraSpec& camera);
 // The automatic camera's request for `poses` posed as `meshes` (every vertex framed; the root's
 // path over the shown span; the camera settings and the image's aspect, width / height).
-FramingRequest strobe_framing(const Clip& clip, const std::vector<KeyPose>& poses, const std::vector<TriangleMesh>& meshes,
-                              const CameraSpec& camera, float aspect);
+FramingRequest strobe_framing(const Clip& clip, const std::vector<KeyPose>& poses,
+                              const std::vector<TriangleMesh>& meshes, const CameraSpec& camera, float aspect);
 
 struct PoseReport {
   int panel = 0;  // which panel of the page it is in (0 for one-picture styles)
@@ -135,9 +135,9 @@ struct RenderedStrobe {
   Frame frame;
   StrobeReport report;
 };
-RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig, const StrobeLook& look,
-                             const PictureSettings& picture, const MaterialLibrary& materials, StrobeSetup setup = {},
-                             const std::function<void(int)>& on_tile = {});
+RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses, const Rig& rig,
+                             const StrobeLook& look, const PictureSettings& picture, const MaterialLibrary& materials,
+                             StrobeSetup setup = {}, const std::function<void(int)>& on_tile = {});
 
 // The frame's instance mask with only the poses' bits (instances 0..poses-1; props dropped).
 std::vector<std::uint64_t> pose_masks(const Frame& frame, int poses);

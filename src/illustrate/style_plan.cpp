@@ -28,8 +28,8 @@ const char* key_of(StyleSetting setting) {
 void refuse_unused(const SceneSpec& s) {
   const auto check = [&](bool given, StyleSetting setting) {
     if (given && !style_uses(s.style, setting))
-      throw InputError(std::string("the ") + style_name(s.style) + " style does not use " + key_of(setting) + "; it is for " +
-                       styles_using(setting));
+      throw InputError(std::string("the ") + style_name(s.style) + " style does not use " + key_of(setting) +
+                       "; it is for " + styles_using(setting));
   };
   check(s.extra_poses.has_value(), StyleSetting::kExtraPoses);
   check(s.opaque_overlap.has_value(), StyleSetting::kOpaqueOverlap);
@@ -40,7 +40,8 @@ void refuse_unused(const SceneSpec& s) {
   if (s.image.alpha && s.background)
     throw InputError("a transparent picture (alpha) has no background colour: leave out \"background\" or alpha");
   if (s.image.alpha && s.floor.colour)
-    throw InputError("a transparent picture (alpha) draws the floor as its shadows only: leave out the floor colour or alpha");
+    throw InputError(
+        "a transparent picture (alpha) draws the floor as its shadows only: leave out the floor colour or alpha");
 }
 
 // The size a scene asks for: both sides, or one side and the style's proportions, else `own`.
@@ -68,7 +69,8 @@ StylePlan plan_style(const SceneSpec& s) {
   p.composition.opaque_overlap = s.opaque_overlap.value_or(p.composition.opaque_overlap);
   p.composition.hide_limit = s.hide_limit.value_or(p.composition.hide_limit);
   p.composition.extra_poses = style_uses(s.style, StyleSetting::kExtraPoses) ? s.extra_poses.value_or(4) : 0;
-  p.probe = s.style == Style::kStrobe || s.style == Style::kExpanded || s.style == Style::kThumbnail || s.style == Style::kSegments;
+  p.probe = s.style == Style::kStrobe || s.style == Style::kExpanded || s.style == Style::kThumbnail ||
+            s.style == Style::kSegments;
   p.max_segments = s.max_segments.value_or(4);
 
   const int side = int_limit(Limit::kImageSide);
@@ -91,7 +93,8 @@ StylePlan plan_style(const SceneSpec& s) {
       p.rows = s.rows.value_or(std::vector<int>{3, 5, 7});
       SYNOPSIS_CHECK(!p.rows.empty());
       const int rows = static_cast<int>(p.rows.size());
-      p.poses = fixed_poses(s, p.rows.back(), "rows shows the first " + std::to_string(p.rows.back()) + " ranked poses at most",
+      p.poses = fixed_poses(s, p.rows.back(),
+                            "rows shows the first " + std::to_string(p.rows.back()) + " ranked poses at most",
                             "--rows sets the poses of each row");
       if (static_cast<std::int64_t>(rows) * p.poses > limit(Limit::kPanels))
         throw InputError("rows: " + std::to_string(rows) + " rows of " + std::to_string(p.poses) +
@@ -123,7 +126,8 @@ StylePlan plan_style(const SceneSpec& s) {
   }
   std::tie(p.width, p.height) = picture_size(s, own);
   // A page drawn at another size keeps its proportions: margins, fonts, borders scale with it.
-  p.page_scale = std::clamp(std::min(static_cast<double>(p.width) / own.first, static_cast<double>(p.height) / own.second), 0.3, 4.0);
+  p.page_scale = std::clamp(
+      std::min(static_cast<double>(p.width) / own.first, static_cast<double>(p.height) / own.second), 0.3, 4.0);
   if (p.layout) p.layout = scaled_template(*p.layout, p.page_scale);
 
   const std::int64_t pixels = static_cast<std::int64_t>(p.width) * p.height;
@@ -131,8 +135,8 @@ StylePlan plan_style(const SceneSpec& s) {
     throw InputError("a picture of " + std::to_string(p.width) + " x " + std::to_string(p.height) +
                      " pixels is too large: " + over_limit(Limit::kImagePixels));
   if (pixels * p.spp > limit(Limit::kSamples))
-    throw InputError(std::to_string(p.width) + " x " + std::to_string(p.height) + " pixels at " + std::to_string(p.spp) +
-                     " samples are too many samples: " + over_limit(Limit::kSamples));
+    throw InputError(std::to_string(p.width) + " x " + std::to_string(p.height) + " pixels at " +
+                     std::to_string(p.spp) + " samples are too many samples: " + over_limit(Limit::kSamples));
   return p;
 }
 

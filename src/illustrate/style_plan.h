@@ -12,7 +12,8 @@
 //   strip      7                 -      no     240 K + 32 x 420               16
 //   rows       the largest row   -      no     200 max + 32 x 300 rows + 32   16    rows (3 5 7)
 //   panels     the layout's      -      no     the layout's page              16    layout (grid-2x2)
-//   segments   4 a view          4      yes    1600 x 900                     16    opaque_overlap, hide_limit, max_segments (4)
+//   segments   4 a view          4      yes    1600 x 900                     16    opaque_overlap, hide_limit,
+//   max_segments (4)
 // "extra" is the strobe's extra candidates (kept only where they land in free space); "probe" a
 // 320-pixel silhouette pass before the picture. One side of the size given keeps the style's
 // proportions. A page drawn at another size than its own scales its margins, gutters, fonts and
@@ -41,15 +42,15 @@ inline constexpr int kPageMargin = 16;
 
 struct StylePlan {
   Style style = Style::kStrobe;
-  int poses = 7;                    // the K poses shown (segments: in each view)
-  CompositionOptions composition;   // extra_poses 0 where the style adds none
-  bool probe = false;               // a silhouette pass first
-  int width = 1280, height = 720;   // the whole picture or page, pixels
+  int poses = 7;                   // the K poses shown (segments: in each view)
+  CompositionOptions composition;  // extra_poses 0 where the style adds none
+  bool probe = false;              // a silhouette pass first
+  int width = 1280, height = 720;  // the whole picture or page, pixels
   int spp = 16;
-  std::vector<int> rows;            // rows: poses per row
-  std::optional<PageTemplate> layout;  // strip, rows, panels: the page, scaled to its size
-  double page_scale = 1.0;          // strip, rows, panels, segments
-  int max_segments = 4;             // segments
+  std::vector<int> rows;                                 // rows: poses per row
+  std::optional<PageTemplate> layout;                    // strip, rows, panels: the page, scaled to its size
+  double page_scale = 1.0;                               // strip, rows, panels, segments
+  int max_segments = 4;                                  // segments
   Eigen::Vector3f background = Eigen::Vector3f::Ones();  // sRGB
 };
 

@@ -30,7 +30,9 @@ class PixelTally {
   // A renderer's on_tile; empty when nobody listens.
   std::function<void(int)> on_tile() {
     if (!report_) return {};
-    return [this](int pixels) { report_(std::min(1.0, static_cast<double>(done_ += pixels) / static_cast<double>(total_))); };
+    return [this](int pixels) {
+      report_(std::min(1.0, static_cast<double>(done_ += pixels) / static_cast<double>(total_)));
+    };
   }
 
  private:
@@ -53,17 +55,17 @@ struct StyleRequest {
   KeyPoseOptions selection;  // the scene's method and settings; each style sets its pose count
   bool trajectory = false;   // the direction cues asked for (cues.h)
   bool arrow = false;
-  bool outline = true;       // the ink pass
+  bool outline = true;  // the ink pass
   bool cues() const { return trajectory || arrow; }
 };
 StyleRequest style_request(const SceneSpec& scene, const AspectOptions& aspects);
 
 // What a style gives back: run_render_job moves it into the RenderJobResult.
 struct StyleResult {
-  KeyPoseResult key_poses;              // every candidate; segments: none
-  std::vector<PoseDecision> decisions;  // strobe and thumbnail only
+  KeyPoseResult key_poses;                     // every candidate; segments: none
+  std::vector<PoseDecision> decisions;         // strobe and thumbnail only
   std::optional<ExpandedLayoutReport> layout;  // expanded only
-  std::vector<ClipSegment> segments;    // segments only
+  std::vector<ClipSegment> segments;           // segments only
   std::vector<PanelResult> panels;
   Page page;
   RenderStats stats;
@@ -79,14 +81,18 @@ struct OnePicture {
 };
 
 // One picture of `plan`'s size; its style one of plain, strobe, expanded, thumbnail.
-OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan);
+OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const StyleRequest& request,
+                              const StylePlan& plan);
 // render_one_picture as a page of one panel, with the cues asked for.
-StyleResult render_picture_page(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan);
+StyleResult render_picture_page(const StyleInputs& in, const Clip& clip, const StyleRequest& request,
+                                const StylePlan& plan);
 
 // The direction cues asked for (trajectory, arrow), over one picture's poses.
 std::vector<PageMark> pose_cues(const Clip& clip, const PanelResult& panel, const StyleRequest& request);
 
-StyleResult render_pose_panels(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan);
-StyleResult render_segments(const StyleInputs& in, const Clip& clip, const StyleRequest& request, const StylePlan& plan);
+StyleResult render_pose_panels(const StyleInputs& in, const Clip& clip, const StyleRequest& request,
+                               const StylePlan& plan);
+StyleResult render_segments(const StyleInputs& in, const Clip& clip, const StyleRequest& request,
+                            const StylePlan& plan);
 
 }  // namespace synopsis

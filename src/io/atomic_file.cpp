@@ -1,14 +1,13 @@
 #include "io/atomic_file.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <fcntl.h>
 #include <streambuf>
 #include <string>
 #include <system_error>
+#include <unistd.h>
 
 #include "util/error.h"
 
@@ -130,7 +129,9 @@ void write_file_atomically(const fs::path& path, const std::function<void(std::o
   const fs::path target = path.has_parent_path() ? path : fs::path(".") / path;
   std::error_code ec;
   fs::create_directories(target.parent_path(), ec);
-  if (ec) throw InputError(path.string(), 0, 0, "cannot create folder " + target.parent_path().string() + ": " + ec.message());
+  if (ec)
+    throw InputError(path.string(), 0, 0,
+                     "cannot create folder " + target.parent_path().string() + ": " + ec.message());
   if (fs::is_directory(target, ec)) fail(path, "cannot replace the file: it is a folder", 0);
 
   PendingFile file(target);
@@ -143,7 +144,8 @@ void write_file_atomically(const fs::path& path, const std::function<void(std::o
 }
 
 void write_file_atomically(const fs::path& path, std::string_view bytes) {
-  write_file_atomically(path, [bytes](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
+  write_file_atomically(
+      path, [bytes](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
 }
 
 }  // namespace synopsis

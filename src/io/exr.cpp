@@ -2,7 +2,6 @@
 
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
-
 #include <set>
 
 #include "io/atomic_file.h"
@@ -41,7 +40,8 @@ void write_exr(const std::filesystem::path& path, const FloatImage& image) {
   // Interleave, since OpenImageIO writes whole scanlines of all channels at once.
   std::vector<float> interleaved(pixels * static_cast<size_t>(n));
   for (size_t p = 0; p < pixels; ++p)
-    for (int c = 0; c < n; ++c) interleaved[p * static_cast<size_t>(n) + static_cast<size_t>(c)] = image.channels[c].values[p];
+    for (int c = 0; c < n; ++c)
+      interleaved[p * static_cast<size_t>(n) + static_cast<size_t>(c)] = image.channels[c].values[p];
 
   std::vector<unsigned char> bytes;
   OIIO::Filesystem::IOVecOutput proxy(bytes);
@@ -67,7 +67,8 @@ FloatImage read_exr(const std::filesystem::path& path) {
   if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, interleaved.data()))
     throw InputError(path.string() + ": cannot read its pixels: " + in->geterror());
   for (size_t c = 0; c < n; ++c) {
-    ImageChannel channel{spec.channelnames[c], std::vector<float>(pixels), spec.channelformat(static_cast<int>(c)) == OIIO::TypeDesc::HALF};
+    ImageChannel channel{spec.channelnames[c], std::vector<float>(pixels),
+                         spec.channelformat(static_cast<int>(c)) == OIIO::TypeDesc::HALF};
     for (size_t p = 0; p < pixels; ++p) channel.values[p] = interleaved[p * n + c];
     image.channels.push_back(std::move(channel));
   }

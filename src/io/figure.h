@@ -7,7 +7,6 @@
 #pragma once
 
 #include <cairo.h>
-
 #include <memory>
 #include <string>
 

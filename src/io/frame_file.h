@@ -14,8 +14,8 @@
 #include <Eigen/Core>
 #include <filesystem>
 
-#include "render/image_metadata.h"
 #include "render/frame.h"
+#include "render/image_metadata.h"
 
 namespace synopsis {
 

@@ -82,7 +82,8 @@ class HeaderParser {
   }
   std::string quoted() {
     skip_space();
-    if (pos_ >= text_.size() || (text_[pos_] != '\'' && text_[pos_] != '"')) fail("malformed header: expected a quoted string");
+    if (pos_ >= text_.size() || (text_[pos_] != '\'' && text_[pos_] != '"'))
+      fail("malformed header: expected a quoted string");
     const char quote = text_[pos_++];
     const size_t end = text_.find(quote, pos_);
     if (end == std::string_view::npos) fail("malformed header: unterminated string");
@@ -158,7 +159,8 @@ void write_npy(const std::filesystem::path& path, const Eigen::Ref<const Eigen::
   const std::string header = header_for(matrix.rows(), matrix.cols());
   write_file_atomically(path, [&](std::ostream& out) {
     out.write(header.data(), static_cast<std::streamsize>(header.size()));
-    out.write(reinterpret_cast<const char*>(c_order.data()), static_cast<std::streamsize>(c_order.size() * sizeof(float)));
+    out.write(reinterpret_cast<const char*>(c_order.data()),
+              static_cast<std::streamsize>(c_order.size() * sizeof(float)));
   });
 }
 
@@ -182,17 +184,23 @@ Eigen::MatrixXf read_npy(const std::filesystem::path& path) {
     header_size = byte(8) | byte(9) << 8 | byte(10) << 16 | byte(11) << 24;
     data_start = 12 + header_size;
   } else {
-    throw InputError(file, 0, 0, std::string("unsupported .npy version ").append(std::to_string(major)).append(1, '.').append(std::to_string(byte(7))));
+    throw InputError(file, 0, 0,
+                     std::string("unsupported .npy version ")
+                         .append(std::to_string(major))
+                         .append(1, '.')
+                         .append(std::to_string(byte(7))));
   }
   if (data_start > bytes.size()) throw InputError(file, 0, 0, "truncated header");
 
   const auto header = HeaderParser(std::string_view(bytes).substr(data_start - header_size, header_size), file).parse();
-  if (header.descr != "<f4") throw InputError(file, 0, 0, "expected dtype '<f4' (float32), found '" + header.descr + "'");
+  if (header.descr != "<f4")
+    throw InputError(file, 0, 0, "expected dtype '<f4' (float32), found '" + header.descr + "'");
   const size_t expected = static_cast<size_t>(header.rows) * static_cast<size_t>(header.columns) * sizeof(float);
   if (bytes.size() - data_start != expected)
-    throw InputError(file, 0, 0, "expected " + std::to_string(expected) + " bytes of data for shape (" +
-                                     std::to_string(header.rows) + ", " + std::to_string(header.columns) + "), found " +
-                                     std::to_string(bytes.size() - data_start));
+    throw InputError(file, 0, 0,
+                     "expected " + std::to_string(expected) + " bytes of data for shape (" +
+                         std::to_string(header.rows) + ", " + std::to_string(header.columns) + "), found " +
+                         std::to_string(bytes.size() - data_start));
 
   const Eigen::Index rows = header.rows, columns = header.columns;
   if (header.fortran_order) {

@@ -1,9 +1,9 @@
 #include "io/obj_export.h"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <set>
-#include <cctype>
 
 #include "io/atomic_file.h"
 #include "util/error.h"

@@ -1,11 +1,10 @@
 #include "io/page_file.h"
 
+#include <algorithm>
+#include <array>
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
-
-#include <algorithm>
-#include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdint>
@@ -185,10 +184,8 @@ void draw_mark(cairo_t* cr, const PageMark& mark) {
   // A translucent mark is drawn opaque into a group and faded as a whole, so the arrowhead, the
   // dashes' caps and the marker's ring do not show darker where they overlap.
   if (opacity < 1.0) cairo_push_group(cr);
-  if (mark.kind == PageMark::Kind::kMarker)
-    draw_marker(cr, mark);
-  else
-    draw_polyline(cr, mark);
+  if (mark.kind == PageMark::Kind::kMarker) draw_marker(cr, mark);
+  else draw_polyline(cr, mark);
   if (opacity < 1.0) {
     cairo_pop_group_to_source(cr);
     cairo_paint_with_alpha(cr, opacity);

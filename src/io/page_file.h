@@ -59,9 +59,9 @@
 
 #include <filesystem>
 
-#include "render/page.h"
-#include "render/image_metadata.h"
 #include "render/frame.h"
+#include "render/image_metadata.h"
+#include "render/page.h"
 
 namespace synopsis {
 

@@ -12,7 +12,7 @@ std::uint8_t byte(double unit) { return static_cast<std::uint8_t>(std::lround(st
 }  // namespace
 
 std::vector<std::uint8_t> srgb8_from_linear(std::span<const float> rgba, bool keep_alpha) {
-  SYNOPSIS_CHECK_EQ(rgba.size() % 4, 0);
+  SYNOPSIS_CHECK_EQ(rgba.size() % 4, 0u);
   const size_t pixels = rgba.size() / 4, channels = keep_alpha ? 4 : 3;
   std::vector<std::uint8_t> out(pixels * channels);
   for (size_t p = 0; p < pixels; ++p) {

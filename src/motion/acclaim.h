@@ -42,19 +42,26 @@ struct AsfSkeleton {
 // The ASF file's skeleton, lengths times `scale`.
 AsfSkeleton parse_asf(std::string_view text, const std::string& file, double scale);
 // The AMC file's frames, for the joints of `asf` (read from asf_file, named in messages).
-Motion parse_amc(std::string_view text, const std::string& file, const std::string& asf_file,
-                 const AsfSkeleton& asf, double scale);
+Motion parse_amc(std::string_view text, const std::string& file, const std::string& asf_file, const AsfSkeleton& asf,
+                 double scale);
 
 // Text shared by the two readers.
 
 inline std::string quoted(std::string_view s) {
   if (s.empty()) return "the end of the file";
-  return "'" + std::string(s.substr(0, 40)) + (s.size() > 40 ? "...'" : "'");
+  std::string q = "'";
+  q.append(s.substr(0, 40)).append(s.size() > 40 ? "...'" : "'");
+  return q;
 }
 
 inline bool starts_with(std::string_view s, char c) { return !s.empty() && s.front() == c; }
 
-inline std::string dof_name(const Dof& d) { return std::string(1, d.translation ? 't' : 'r') + "xyz"[d.axis]; }
+inline std::string dof_name(const Dof& d) {
+  std::string name = "rx";
+  if (d.translation) name[0] = 't';
+  name[1] = "xyz"[d.axis];
+  return name;
+}
 
 inline std::string dof_names(const std::vector<Dof>& dofs) {
   std::string s;

@@ -80,9 +80,9 @@ class AmcParser {
     }
     const std::int64_t poses = frames * static_cast<std::int64_t>(joints_.size());
     if (poses > limit(Limit::kJointPoses))
-      throw InputError(in_.file(), 0, 0, "too many frames: " + std::to_string(frames) + " frames of " +
-                                             std::to_string(joints_.size()) + " joints are " + std::to_string(poses) +
-                                             " joint poses: " + over_limit(Limit::kJointPoses));
+      throw InputError(in_.file(), 0, 0,
+                       "too many frames: " + std::to_string(frames) + " frames of " + std::to_string(joints_.size()) +
+                           " joints are " + std::to_string(poses) + " joint poses: " + over_limit(Limit::kJointPoses));
   }
 
   void expect_frame_number(const Token& t, long expected) {
@@ -91,9 +91,8 @@ class AmcParser {
     const auto result = std::from_chars(t.text.data(), end, value);
     if (t.at_end() || result.ec != std::errc() || result.ptr != end || value != expected)
       in_.fail(t, "expected frame number " + std::to_string(expected) + ", found " + quoted(t.text));
-    if (!in_.at_line_start()) in_.fail(in_.peek(), "expected only the frame number on its line, found " +
-                                                       quoted(in_.peek().text));
-
+    if (!in_.at_line_start())
+      in_.fail(in_.peek(), "expected only the frame number on its line, found " + quoted(in_.peek().text));
   }
 
   void read_bone_line(const Token& name, long frame, std::vector<double>* values, std::vector<long>* seen) {
@@ -101,7 +100,8 @@ class AmcParser {
     if (it == index_.end())
       in_.fail(name, "unknown bone " + quoted(name.text) + ": expected a bone of " + asf_file_ + " or a frame number");
     const int j = it->second;
-    if ((*seen)[j] == frame) in_.fail(name, "bone " + quoted(name.text) + " appears twice in frame " + std::to_string(frame));
+    if ((*seen)[j] == frame)
+      in_.fail(name, "bone " + quoted(name.text) + " appears twice in frame " + std::to_string(frame));
     (*seen)[j] = frame;
     const JointChannels& joint = joints_[j];
     const auto expected = [&] {
@@ -155,8 +155,8 @@ class AmcParser {
 
 }  // namespace
 
-Motion parse_amc(std::string_view text, const std::string& file, const std::string& asf_file,
-                 const AsfSkeleton& asf, double scale) {
+Motion parse_amc(std::string_view text, const std::string& file, const std::string& asf_file, const AsfSkeleton& asf,
+                 double scale) {
   return AmcParser(text, file, asf_file, asf.channels, asf.angle_scale, scale).parse();
 }
 

@@ -36,9 +36,12 @@ std::string lower(std::string_view s) {
 
 int axis_index(char c) {
   switch (c) {
-    case 'x': case 'X': return 0;
-    case 'y': case 'Y': return 1;
-    case 'z': case 'Z': return 2;
+    case 'x':
+    case 'X': return 0;
+    case 'y':
+    case 'Y': return 1;
+    case 'z':
+    case 'Z': return 2;
     default: return -1;
   }
 }
@@ -46,7 +49,8 @@ int axis_index(char c) {
 double number(TextScanner& in, const std::string& what) {
   const Token t = in.peek();
   const double value = in.expect_number(what);
-  if (std::abs(value) > kMaxMagnitude) in.fail(t, "expected " + what + " of magnitude at most 1e6, found " + quoted(t.text));
+  if (std::abs(value) > kMaxMagnitude)
+    in.fail(t, "expected " + what + " of magnitude at most 1e6, found " + quoted(t.text));
   return value;
 }
 
@@ -81,8 +85,7 @@ std::vector<Dof> dof_list(TextScanner& in, const Token& key) {
   while (!in.at_line_start()) {
     const Token t = in.next();
     const std::string name = lower(t.text);
-    if (name == "l")
-      in.fail(t, "dof 'l' (bone stretching) is not supported; expected rx, ry, rz, tx, ty or tz");
+    if (name == "l") in.fail(t, "dof 'l' (bone stretching) is not supported; expected rx, ry, rz, tx, ty or tz");
     const bool ok = name.size() == 2 && (name[0] == 'r' || name[0] == 't') && axis_index(name[1]) >= 0;
     if (!ok) in.fail(t, "expected a dof rx, ry, rz, tx, ty or tz, found " + quoted(t.text));
     const Dof dof{name[0] == 't', axis_index(name[1])};
@@ -223,10 +226,14 @@ class AsfParser {
           in_.fail(key, "expected 'end' closing the bone begun at line " + std::to_string(begin.line) +
                             ", found the end of the file");
         if (key.text == "end") {
-          const char* missing = bone.name.empty() ? "name" : !has_direction ? "direction" : !has_length ? "length"
-                                : !has_axis ? "axis" : nullptr;
-          if (missing) in_.fail(key, "expected '" + std::string(missing) + "' in the bone begun at line " +
-                                         std::to_string(begin.line));
+          const char* missing = bone.name.empty() ? "name"
+                                : !has_direction  ? "direction"
+                                : !has_length     ? "length"
+                                : !has_axis       ? "axis"
+                                                  : nullptr;
+          if (missing)
+            in_.fail(key,
+                     "expected '" + std::string(missing) + "' in the bone begun at line " + std::to_string(begin.line));
           break;
         }
         if (key.text == "id") {
@@ -291,7 +298,8 @@ class AsfParser {
         if (c == 0) in_.fail(child, "the root cannot be a child in :hierarchy");
         if (c == p) in_.fail(child, "bone " + quoted(child.text) + " cannot be its own parent");
         if (bones_[c].parent >= 0)
-          in_.fail(child, "bone " + quoted(child.text) + " already has the parent '" + bones_[bones_[c].parent].name + "'");
+          in_.fail(child,
+                   "bone " + quoted(child.text) + " already has the parent '" + bones_[bones_[c].parent].name + "'");
         bones_[c].parent = p;
         bones_[p].children.push_back(c);
       }
@@ -306,8 +314,9 @@ class AsfParser {
       const auto [b, depth] = stack.back();
       stack.pop_back();
       if (depth > static_cast<size_t>(limit(Limit::kDepth)))
-        throw InputError(in_.file(), hierarchy_line_, 0, "bone '" + bones_[b].name + "' is " + std::to_string(depth) +
-                                                             " levels below the root: " + over_limit(Limit::kDepth));
+        throw InputError(in_.file(), hierarchy_line_, 0,
+                         "bone '" + bones_[b].name + "' is " + std::to_string(depth) +
+                             " levels below the root: " + over_limit(Limit::kDepth));
       order.push_back(b);
       for (auto c = bones_[b].children.rbegin(); c != bones_[b].children.rend(); ++c) stack.emplace_back(*c, depth + 1);
     }
@@ -325,8 +334,8 @@ class AsfParser {
     for (size_t steps = 0; steps <= bones_.size() && bones_[top].parent >= 0; ++steps) top = bones_[top].parent;
     const std::string name = "bone '" + bones_[bone].name + "' is not connected to the root: ";
     const std::string why = bones_[top].parent >= 0 ? "its ancestors form a cycle"
-                            : top == bone          ? "it has no parent"
-                                                   : "its ancestor '" + bones_[top].name + "' has no parent";
+                            : top == bone           ? "it has no parent"
+                                                    : "its ancestor '" + bones_[top].name + "' has no parent";
     return InputError(in_.file(), hierarchy_line_, 0,
                       name + why + (hierarchy_line_ > 0 ? " in :hierarchy" : " (there is no :hierarchy section)"));
   }

@@ -2,15 +2,15 @@
 
 #include <array>
 #include <climits>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <unordered_map>
 #include <vector>
 
-#include "util/text_scanner.h"
 #include "util/error.h"
 #include "util/limits.h"
+#include "util/text_scanner.h"
 
 namespace synopsis {
 namespace {
@@ -75,7 +75,8 @@ class BvhParser {
 
   // Reads `name { OFFSET ... CHANNELS ... ` after ROOT or JOINT; the children and '}' come later.
   int begin_joint(const Token& keyword, int parent, size_t depth) {
-    if (skeleton_.joint_count() >= int_limit(Limit::kJoints)) in_.fail(keyword, "too many joints: " + over_limit(Limit::kJoints));
+    if (skeleton_.joint_count() >= int_limit(Limit::kJoints))
+      in_.fail(keyword, "too many joints: " + over_limit(Limit::kJoints));
     if (depth > static_cast<size_t>(limit(Limit::kDepth)))
       in_.fail(keyword, "a joint " + std::to_string(depth) + " levels below the root: " + over_limit(Limit::kDepth));
     const Token name = in_.expect_word("a joint name after " + std::string(keyword.text));
@@ -144,8 +145,8 @@ class BvhParser {
     const std::int64_t poses = static_cast<std::int64_t>(frames) * skeleton_.joint_count();
     if (poses > limit(Limit::kJointPoses))
       in_.fail(frames_token, std::to_string(frames) + " frames of " + std::to_string(skeleton_.joint_count()) +
-                                 (skeleton_.joint_count() == 1 ? " joint are " : " joints are ") + std::to_string(poses) +
-                                 " joint poses: " + over_limit(Limit::kJointPoses));
+                                 (skeleton_.joint_count() == 1 ? " joint are " : " joints are ") +
+                                 std::to_string(poses) + " joint poses: " + over_limit(Limit::kJointPoses));
     // Each value takes at least one character and one separator, so the rest of the text bounds the
     // number of frames it can hold; checking first keeps a false count from allocating anything.
     const int channels = channel_count_;
@@ -212,8 +213,7 @@ class BvhParser {
       const JointChannels& jc = channels_[j];
       for (int k = 0; k < jc.count; ++k, ++c) {
         const int axis = jc.channels[k] % 3;
-        if (jc.channels[k] < 3)
-          translation[axis] += scale_ * values[c];
+        if (jc.channels[k] < 3) translation[axis] += scale_ * values[c];
         else
           rotation *= Eigen::Quaterniond(Eigen::AngleAxisd(values[c] * kRadiansPerDegree, Eigen::Vector3d::Unit(axis)));
       }

@@ -7,8 +7,8 @@
 
 #include "motion/asf_amc.h"
 #include "motion/bvh.h"
-#include "util/text_scanner.h"
 #include "util/error.h"
+#include "util/text_scanner.h"
 
 namespace synopsis {
 namespace {

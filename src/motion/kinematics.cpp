@@ -2,7 +2,6 @@
 
 #include <algorithm>
 
-
 #include "util/error.h"
 #include "util/parallel.h"
 

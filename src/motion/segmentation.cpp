@@ -6,8 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "motion/loess.h"
 #include "motion/kinematics.h"
+#include "motion/loess.h"
 #include "motion/reference_frame.h"
 #include "util/error.h"
 
@@ -100,28 +100,12 @@ const char* cut_name(ClipSegment::Cut cut) {
   return "?";
 }
 
-std::vector<ClipSegment> segment_clip(const Clip& clip, const SegmentationOptions& options, SegmentationDetails* details) {
-  validate(clip, options);
-  const Motion& motion = clip.motion;
+namespace {
+
+// The analysed frames' floor path (x, z of the root), smoothed.
+std::vector<Vector2d> smoothed_floor_path(const Motion& motion, int first, const SegmentationOptions& options) {
   const double dt = motion.frame_time;
-  const int n = motion.frame_count;
-
-  SegmentationDetails local;
-  SegmentationDetails& d = details ? *details : local;
-  d = SegmentationDetails{};
-  d.body_height = options.body_height > 0 ? options.body_height : rest_height(clip.skeleton);
-  if (!(d.body_height > 0))
-    throw InputError("segmentation: the skeleton's rest pose has no height to measure the path by; give a body height");
-
-  const std::vector<ClipSegment> whole = {ClipSegment{0, n - 1, ClipSegment::Cut::kStart, 0.0}};
-  std::optional<int> reference;
-  if (!options.keep_reference_frame) reference = detect_reference_frame(clip.skeleton, motion);
-  d.first_frame = reference ? *reference + 1 : 0;
-  const int first = d.first_frame;
-  const int m = n - first;  // analysed frames
-  if (m < 3) return whole;
-
-  // The floor path, smoothed.
+  const int m = motion.frame_count - first;
   std::vector<double> x(static_cast<size_t>(m)), z(static_cast<size_t>(m));
   for (int i = 0; i < m; ++i) {
     const Eigen::Vector3d& p = motion.translation(first + i, 0);
@@ -139,24 +123,14 @@ std::vector<ClipSegment> segment_clip(const Clip& clip, const SegmentationOption
   }
   std::vector<Vector2d> path(static_cast<size_t>(m));
   for (int i = 0; i < m; ++i) path[i] = Vector2d(x[i], z[i]);
+  return path;
+}
 
-  // Speed and arc length from the smoothed path: the raw one adds the gait's sway to both.
-  d.speed.resize(static_cast<size_t>(m));
-  for (int i = 0; i < m; ++i) {
-    const int a = std::max(0, i - 1), b = std::min(m - 1, i + 1);
-    d.speed[i] = (path[b] - path[a]).norm() / ((b - a) * dt);
-  }
-  std::vector<double> arc(static_cast<size_t>(m), 0.0);
-  for (int i = 1; i < m; ++i) arc[i] = arc[i - 1] + (path[i] - path[i - 1]).norm();
-
-  d.typical_speed = quantile(d.speed, kTypicalSpeedPercentile);
-  d.path_extent = extent(path, std::max(1, static_cast<int>(std::lround(kExtentSampleSeconds / dt))));
-  d.travel_window = std::max(d.typical_speed * options.turn_window_seconds, options.min_window_heights * d.body_height);
-  d.travels = d.typical_speed > 0 && d.path_extent >= options.min_travel_heights * d.body_height;
-  d.turn.assign(static_cast<size_t>(m), -1.0);
-  if (!d.travels) return whole;
-
-  // Headings over a window of travel either side, and the turn between them.
+// Headings over a window of travel either side, and the turn between them (d.turn, -1 where a
+// window runs off the path or its chord is too short); true where there is a turn.
+std::vector<bool> measure_turns(const std::vector<Vector2d>& path, const std::vector<double>& arc,
+                                const SegmentationOptions& options, SegmentationDetails& d) {
+  const int m = static_cast<int>(path.size());
   const double L = d.travel_window;
   const double min_chord = options.chord_fraction * L;
   std::vector<bool> has_turn(static_cast<size_t>(m), false);
@@ -172,10 +146,14 @@ std::vector<ClipSegment> segment_clip(const Clip& clip, const SegmentationOption
     d.turn[i] = angle_degrees(before, after);
     has_turn[i] = true;
   }
+  return has_turn;
+}
 
-  if (options.max_segments == 1) return whole;
-
-  // Candidates.
+// Candidates: the still points and the turns away from them, strongest first (d.candidates).
+void find_candidates(const std::vector<double>& arc, const std::vector<bool>& has_turn, double dt, int first,
+                     const SegmentationOptions& options, SegmentationDetails& d) {
+  const int m = static_cast<int>(arc.size());
+  const double L = d.travel_window;
   const int w = std::max(1, static_cast<int>(std::lround(options.turn_window_seconds / dt)));
   const std::vector<bool> every(static_cast<size_t>(m), true);
   std::vector<int> turns, stills;
@@ -197,9 +175,12 @@ std::vector<ClipSegment> segment_clip(const Clip& clip, const SegmentationOption
     if (a.kind != b.kind) return a.kind == ClipSegment::Cut::kStill;
     return a.frame < b.frame;
   });
+}
 
-  // Greedy, strongest first. A cut at c leaves [lo, c - 1] and [c, hi]: both must last min_seconds.
-  // The first segment is measured from the first analysed frame: a reference pose is not motion.
+// Greedy, strongest first. A cut at c leaves [lo, c - 1] and [c, hi]: both must last min_seconds.
+// The first segment is measured from the first analysed frame: a reference pose is not motion.
+// Marks the candidates taken; returns the cuts, sorted file frames.
+std::vector<int> choose_cuts(int first, int n, double dt, const SegmentationOptions& options, SegmentationDetails& d) {
   std::vector<int> cuts;  // sorted file frames
   for (CutCandidate& c : d.candidates) {
     if (static_cast<int>(cuts.size()) >= options.max_segments - 1) break;
@@ -211,7 +192,11 @@ std::vector<ClipSegment> segment_clip(const Clip& clip, const SegmentationOption
     cuts.insert(next, c.frame);
     c.taken = true;
   }
+  return cuts;
+}
 
+// The segments between the cuts, each with the kind of cut that starts it.
+std::vector<ClipSegment> segments_between(const std::vector<int>& cuts, int n, const SegmentationDetails& d) {
   std::vector<ClipSegment> out;
   int start = 0;
   ClipSegment::Cut kind = ClipSegment::Cut::kStart;
@@ -229,6 +214,52 @@ std::vector<ClipSegment> segment_clip(const Clip& clip, const SegmentationOption
   SYNOPSIS_CHECK(out.front().first == 0 && out.back().last == n - 1);
   for (size_t k = 1; k < out.size(); ++k) SYNOPSIS_CHECK(out[k].first == out[k - 1].last + 1);
   return out;
+}
+
+}  // namespace
+
+std::vector<ClipSegment> segment_clip(const Clip& clip, const SegmentationOptions& options,
+                                      SegmentationDetails* details) {
+  validate(clip, options);
+  const Motion& motion = clip.motion;
+  const double dt = motion.frame_time;
+  const int n = motion.frame_count;
+
+  SegmentationDetails local;
+  SegmentationDetails& d = details ? *details : local;
+  d = SegmentationDetails{};
+  d.body_height = options.body_height > 0 ? options.body_height : rest_height(clip.skeleton);
+  if (!(d.body_height > 0))
+    throw InputError("segmentation: the skeleton's rest pose has no height to measure the path by; give a body height");
+
+  const std::vector<ClipSegment> whole = {ClipSegment{0, n - 1, ClipSegment::Cut::kStart, 0.0}};
+  std::optional<int> reference;
+  if (!options.keep_reference_frame) reference = detect_reference_frame(clip.skeleton, motion);
+  d.first_frame = reference ? *reference + 1 : 0;
+  const int first = d.first_frame;
+  const int m = n - first;  // analysed frames
+  if (m < 3) return whole;
+  const std::vector<Vector2d> path = smoothed_floor_path(motion, first, options);
+
+  // Speed and arc length from the smoothed path: the raw one adds the gait's sway to both.
+  d.speed.resize(static_cast<size_t>(m));
+  for (int i = 0; i < m; ++i) {
+    const int a = std::max(0, i - 1), b = std::min(m - 1, i + 1);
+    d.speed[i] = (path[b] - path[a]).norm() / ((b - a) * dt);
+  }
+  std::vector<double> arc(static_cast<size_t>(m), 0.0);
+  for (int i = 1; i < m; ++i) arc[i] = arc[i - 1] + (path[i] - path[i - 1]).norm();
+
+  d.typical_speed = quantile(d.speed, kTypicalSpeedPercentile);
+  d.path_extent = extent(path, std::max(1, static_cast<int>(std::lround(kExtentSampleSeconds / dt))));
+  d.travel_window = std::max(d.typical_speed * options.turn_window_seconds, options.min_window_heights * d.body_height);
+  d.travels = d.typical_speed > 0 && d.path_extent >= options.min_travel_heights * d.body_height;
+  d.turn.assign(static_cast<size_t>(m), -1.0);
+  if (!d.travels) return whole;
+  const std::vector<bool> has_turn = measure_turns(path, arc, options, d);
+  if (options.max_segments == 1) return whole;
+  find_candidates(arc, has_turn, dt, first, options, d);
+  return segments_between(choose_cuts(first, n, dt, options, d), n, d);
 }
 
 Clip sub_clip(const Clip& clip, int first, int last) {

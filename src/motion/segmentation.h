@@ -129,14 +129,14 @@ struct CutCandidate {
 // What the rule measured, for reports and tests. With fewer than 3 analysed frames nothing is
 // measured beyond first_frame and body_height.
 struct SegmentationDetails {
-  int first_frame = 0;         // first analysed file frame (1 when a reference pose was skipped)
-  double body_height = 0.0;    // H
-  double path_extent = 0.0;    // largest distance between two points of the smoothed path
-  double typical_speed = 0.0;  // V, length units per second
-  double travel_window = 0.0;  // L, length units
-  bool travels = false;        // path_extent >= min_travel_heights H (and V > 0)
-  std::vector<double> speed;   // per analysed frame (file frame first_frame + i)
-  std::vector<double> turn;    // per analysed frame, degrees; -1 where a heading is missing
+  int first_frame = 0;                   // first analysed file frame (1 when a reference pose was skipped)
+  double body_height = 0.0;              // H
+  double path_extent = 0.0;              // largest distance between two points of the smoothed path
+  double typical_speed = 0.0;            // V, length units per second
+  double travel_window = 0.0;            // L, length units
+  bool travels = false;                  // path_extent >= min_travel_heights H (and V > 0)
+  std::vector<double> speed;             // per analysed frame (file frame first_frame + i)
+  std::vector<double> turn;              // per analysed frame, degrees; -1 where a heading is missing
   std::vector<CutCandidate> candidates;  // in the order they were considered
 };
 

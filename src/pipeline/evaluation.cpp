@@ -43,7 +43,9 @@ Annotations parse_annotations(const std::string& file, const std::string& text) 
   return out;
 }
 
-Annotations read_annotations(const std::string& path) { return parse_annotations(path, read_text_file(path, Limit::kSettingsBytes)); }
+Annotations read_annotations(const std::string& path) {
+  return parse_annotations(path, read_text_file(path, Limit::kSettingsBytes));
+}
 
 int matched_moments(const std::vector<double>& picks, const std::vector<double>& moments, double tolerance) {
   // Kuhn's augmenting paths: tiny graphs (tens of nodes), exact maximum matching.

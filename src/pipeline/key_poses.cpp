@@ -44,7 +44,8 @@ std::string methods_using(MethodSetting setting) {
   for (const MethodName& m : kMethods)
     if (method_uses(m.method, setting)) names.push_back(m.name);
   std::string out;
-  for (size_t i = 0; i < names.size(); ++i) out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + std::string(names[i]);
+  for (size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + std::string(names[i]);
   return out;
 }
 
@@ -56,7 +57,8 @@ void refuse_unused(const KeyPoseOptions& o) {
       throw InputError(method + " " + why + ", so " + what + " does not apply; it is for " + methods_using(setting));
   };
   refuse(o.embedding.dims != 0, MethodSetting::kDims, "dims", "reduces no dimensions");
-  refuse(o.embedding.affinity.time_window, MethodSetting::kTimeWindow, "the time window (Eq. 2)", "uses no pair distances");
+  refuse(o.embedding.affinity.time_window, MethodSetting::kTimeWindow, "the time window (Eq. 2)",
+         "uses no pair distances");
   const std::string selection = "is a baseline without the paper's selection (Eq. 6-8)";
   refuse(!o.prior_frames.empty(), MethodSetting::kSelection, "priors", selection);
   refuse(o.delta_seconds > 0, MethodSetting::kSelection, "delta", selection);
@@ -149,7 +151,9 @@ KeyPoseResult find_key_poses(const Clip& clip, const KeyPoseOptions& options) {
   switch (m) {
     case KeyPoseMethod::kUniform: out.ranking = select_uniform(n, k); break;
     case KeyPoseMethod::kSimplify: out.ranking = select_by_simplification(out.embedding.points, k); break;
-    case KeyPoseMethod::kKmedoids: out.ranking = select_kmedoids(out.embedding.points, k, options.embedding.seed); break;
+    case KeyPoseMethod::kKmedoids:
+      out.ranking = select_kmedoids(out.embedding.points, k, options.embedding.seed);
+      break;
     default: out.ranking = select_key_poses(out.embedding.points, selection); break;
   }
   for (const RankedPose& p : out.ranking.poses) {

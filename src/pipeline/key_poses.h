@@ -41,19 +41,19 @@ bool method_uses(KeyPoseMethod method, MethodSetting setting);
 struct KeyPoseOptions {
   KeyPoseMethod method = KeyPoseMethod::kRmds;
   AspectOptions aspects;
-  EmbeddingOptions embedding;    // method and dims come from here for the curve methods
-  SelectionOptions selection;    // poses / threshold / delta / gamma in analysis frames
-  std::vector<int> prior_frames; // file frames, picked first
-  double delta_seconds = 0.0;    // > 0 overrides selection.delta (converted to analysis frames)
-  double gamma_seconds = 0.0;    // > 0 overrides selection.gamma
+  EmbeddingOptions embedding;     // method and dims come from here for the curve methods
+  SelectionOptions selection;     // poses / threshold / delta / gamma in analysis frames
+  std::vector<int> prior_frames;  // file frames, picked first
+  double delta_seconds = 0.0;     // > 0 overrides selection.delta (converted to analysis frames)
+  double gamma_seconds = 0.0;     // > 0 overrides selection.gamma
 };
 
 struct KeyPose {
   int rank = 0;
-  int frame = 0;        // file frame
-  double time = 0.0;    // frame x the file's frame time
+  int frame = 0;      // file frame
+  double time = 0.0;  // frame x the file's frame time
   double score = 0.0;
-  int index = 0;        // analysis frame
+  int index = 0;  // analysis frame
 };
 
 struct KeyPoseResult {

@@ -13,7 +13,8 @@ bool finite(const Eigen::Vector3f& v) { return v.allFinite(); }
 
 Camera look_at(Camera::Projection projection, const Eigen::Vector3f& eye, const Eigen::Vector3f& target,
                const Eigen::Vector3f& up_hint) {
-  if (!finite(eye) || !finite(target) || !finite(up_hint)) throw InputError("camera: eye, target and up must be finite");
+  if (!finite(eye) || !finite(target) || !finite(up_hint))
+    throw InputError("camera: eye, target and up must be finite");
   const Eigen::Vector3f view = target - eye;
   if (view.norm() == 0.0f) throw InputError("camera: eye and target are the same point");
   Camera c;
@@ -22,7 +23,8 @@ Camera look_at(Camera::Projection projection, const Eigen::Vector3f& eye, const 
   c.forward = view.normalized();
   const Eigen::Vector3f side = c.forward.cross(up_hint);
   // Relative test: an up hint within ~0.06 degrees of the view gives no usable image up.
-  if (side.norm() <= 1e-3f * up_hint.norm()) throw InputError("camera: the up direction is zero or parallel to the view");
+  if (side.norm() <= 1e-3f * up_hint.norm())
+    throw InputError("camera: the up direction is zero or parallel to the view");
   c.up = side.normalized().cross(c.forward).normalized();
   return c;
 }
@@ -50,7 +52,8 @@ Camera orthographic_camera(const Eigen::Vector3f& eye, const Eigen::Vector3f& ta
 }
 
 void validate(const Camera& c) {
-  if (!finite(c.eye) || !finite(c.forward) || !finite(c.up)) throw InputError("camera: eye, forward and up must be finite");
+  if (!finite(c.eye) || !finite(c.forward) || !finite(c.up))
+    throw InputError("camera: eye, forward and up must be finite");
   if (std::abs(c.forward.norm() - 1.0f) > 1e-4f || std::abs(c.up.norm() - 1.0f) > 1e-4f ||
       std::abs(c.forward.dot(c.up)) > 1e-4f)
     throw InputError("camera: forward and up must be unit length and perpendicular");
@@ -77,7 +80,9 @@ CameraRay CameraRays::operator()(float x, float y) const {
   return {eye_, plane.normalized()};
 }
 
-CameraRay camera_ray(const Camera& c, float x, float y, int width, int height) { return CameraRays(c, width, height)(x, y); }
+CameraRay camera_ray(const Camera& c, float x, float y, int width, int height) {
+  return CameraRays(c, width, height)(x, y);
+}
 
 ImagePoint project(const Camera& c, const Eigen::Vector3f& point, int width, int height) {
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
@@ -97,8 +102,8 @@ ImagePoint project(const Camera& c, const Eigen::Vector3f& point, int width, int
 }
 
 float pixel_size(const Camera& camera, float depth, int height) {
-  const float span = camera.projection == Camera::Projection::kOrthographic ? camera.view_height
-                                                                            : 2.0f * depth * tan_half_fov(camera);
+  const float span =
+      camera.projection == Camera::Projection::kOrthographic ? camera.view_height : 2.0f * depth * tan_half_fov(camera);
   return span / static_cast<float>(height);
 }
 

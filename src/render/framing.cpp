@@ -90,7 +90,8 @@ Framing frame_motion(const FramingRequest& r) {
     height_lo = std::min(height_lo, p.cast<double>().dot(up));
     height_hi = std::max(height_hi, p.cast<double>().dot(up));
   }
-  const MotionAxis motion = motion_axis(r.trajectory, up, r.facing.cast<double>(), r.min_travel * (height_hi - height_lo));
+  const MotionAxis motion =
+      motion_axis(r.trajectory, up, r.facing.cast<double>(), r.min_travel * (height_hi - height_lo));
   const Vec3 axis = motion.axis;
   Framing result;
   result.travel = static_cast<float>(motion.travel);

@@ -59,7 +59,8 @@ const LayerSample& layer_of(const CentreSample& s, int layer) { return layer == 
 std::int64_t draw_outline(const std::vector<CentreSample>& centres, const Probe& probe, const World& world,
                           const Camera& camera, const RenderOptions& options, std::vector<float>& rgba) {
   const int w = options.width, h = options.height;
-  const Edges edges{camera, CameraRays(camera, w, h), h, std::cos(options.crease_angle * std::numbers::pi_v<float> / 180.0f)};
+  const Edges edges{camera, CameraRays(camera, w, h), h,
+                    std::cos(options.crease_angle * std::numbers::pi_v<float> / 180.0f)};
 
   // Candidates between each centre and its right and lower neighbours, row by row.
   std::vector<std::vector<Candidate>> rows(h);
@@ -86,7 +87,8 @@ std::int64_t draw_outline(const std::vector<CentreSample>& centres, const Probe&
             const Instance& instance = world.instances[owner.label];
             const float strength = layer == 0 ? instance.opacity : (a_owns ? a.behind : b.behind);
             if (instance.material.outline <= 0.0f || strength <= 0.0f) continue;
-            rows[y].push_back({static_cast<size_t>(y) * w + x, ax, ay, bx, by, layer, instance.material.outline, strength});
+            rows[y].push_back(
+                {static_cast<size_t>(y) * w + x, ax, ay, bx, by, layer, instance.material.outline, strength});
           }
         }
       }
@@ -119,8 +121,10 @@ std::int64_t draw_outline(const std::vector<CentreSample>& centres, const Probe&
     const float half = 0.5f * c.width, reach = half + 0.5f;
     const float thin = std::min(c.width, 1.0f);
     const Eigen::Vector2f q = crossing[i];
-    const int x0 = std::max(0, static_cast<int>(std::floor(q.x() - reach))), x1 = std::min(w - 1, static_cast<int>(q.x() + reach));
-    const int y0 = std::max(0, static_cast<int>(std::floor(q.y() - reach))), y1 = std::min(h - 1, static_cast<int>(q.y() + reach));
+    const int x0 = std::max(0, static_cast<int>(std::floor(q.x() - reach))),
+              x1 = std::min(w - 1, static_cast<int>(q.x() + reach));
+    const int y0 = std::max(0, static_cast<int>(std::floor(q.y() - reach))),
+              y1 = std::min(h - 1, static_cast<int>(q.y() + reach));
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         const float d = (Eigen::Vector2f(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f) - q).norm();

@@ -23,14 +23,14 @@
 namespace synopsis::render_detail {
 
 struct LayerSample {
-  int label = kNoInstance;  // instance index, kNoInstance or kFloorHit
+  int label = kNoInstance;                           // instance index, kNoInstance or kFloorHit
   float t = std::numeric_limits<float>::infinity();  // ray distance
   Eigen::Vector3f normal = Eigen::Vector3f::Zero();  // facing the camera
 };
 
 struct CentreSample {
-  LayerSample front;   // first surface
-  LayerSample opaque;  // first opaque instance or the floor (= front unless front is a ghost)
+  LayerSample front;    // first surface
+  LayerSample opaque;   // first opaque instance or the floor (= front unless front is a ghost)
   float behind = 1.0f;  // transmittance of the ghosts in front of `opaque`
 };
 

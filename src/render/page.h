@@ -27,9 +27,9 @@ struct PageRect {
 };
 
 struct PagePanel {
-  PageRect rect;                  // frame.width == rect.width, frame.height == rect.height
+  PageRect rect;  // frame.width == rect.width, frame.height == rect.height
   Frame frame;
-  double border_width = 0.0;      // pixels, drawn centred on the rect's edge; 0 = none
+  double border_width = 0.0;  // pixels, drawn centred on the rect's edge; 0 = none
   Eigen::Vector3f border_colour = Eigen::Vector3f::Zero();
 };
 
@@ -41,12 +41,12 @@ struct PageMark {
   };
   Kind kind = Kind::kLine;
   std::vector<Eigen::Vector2d> points;
-  double width = 2.0;   // line width, pixels
-  double radius = 10.0; // kMarker
+  double width = 2.0;    // line width, pixels
+  double radius = 10.0;  // kMarker
   bool dashed = false;
   Eigen::Vector3f colour = Eigen::Vector3f::Zero();
   double opacity = 1.0;
-  std::string label;    // kMarker: drawn in white, bold, sized to the disc
+  std::string label;  // kMarker: drawn in white, bold, sized to the disc
   std::optional<PageRect> clip;
 };
 

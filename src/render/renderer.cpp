@@ -1,8 +1,5 @@
 #include "render/renderer.h"
 
-#include <xmmintrin.h>
-#include <pmmintrin.h>
-
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -10,8 +7,10 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <pmmintrin.h>
 #include <string>
 #include <vector>
+#include <xmmintrin.h>
 
 #include "render/outline.h"
 #include "render/sampling.h"
@@ -50,7 +49,8 @@ void check_options(const RenderOptions& o) {
   const int side = int_limit(Limit::kImageSide);
   if (o.width < 1 || o.width > side || o.height < 1 || o.height > side)
     throw InputError("render: the image size must be 1.." + std::to_string(side) + " pixels each way (" +
-                     limit_variable(Limit::kImageSide) + " raises it), got " + std::to_string(o.width) + " x " + std::to_string(o.height));
+                     limit_variable(Limit::kImageSide) + " raises it), got " + std::to_string(o.width) + " x " +
+                     std::to_string(o.height));
   const std::int64_t pixels = static_cast<std::int64_t>(o.width) * o.height;
   if (pixels > limit(Limit::kImagePixels))
     throw InputError("render: a picture of " + std::to_string(o.width) + " x " + std::to_string(o.height) +
@@ -59,8 +59,8 @@ void check_options(const RenderOptions& o) {
     throw InputError("render: samples per pixel must be 1.." + std::to_string(int_limit(Limit::kSpp)) + " (" +
                      limit_variable(Limit::kSpp) + " raises it), got " + std::to_string(o.spp));
   if (pixels * o.spp > limit(Limit::kSamples))
-    throw InputError("render: " + std::to_string(pixels) + " pixels x " + std::to_string(o.spp) + " samples are too many: " +
-                     over_limit(Limit::kSamples));
+    throw InputError("render: " + std::to_string(pixels) + " pixels x " + std::to_string(o.spp) +
+                     " samples are too many: " + over_limit(Limit::kSamples));
   if (!(o.filter_radius >= 0.5f && o.filter_radius <= 4.0f))
     throw InputError("render: the filter radius must be 0.5..4 pixels, got " + std::to_string(o.filter_radius));
   if (o.max_layers < 1) throw InputError("render: max_layers must be >= 1");
@@ -105,7 +105,8 @@ CentreSample centre_sample(const Job& job, const Eigen::Vector3f& dir, const Col
     if (c.floor_t <= t && c.floor_t < kInf) {
       s = {kFloorHit, c.floor_t, floor_normal(dir)};
     } else if (instance >= 0) {
-      s = {instance, t, instance_surface(job.tracer.triangle(instance, c.nearest[instance].prim), c.nearest[instance], dir).shading};
+      s = {instance, t,
+           instance_surface(job.tracer.triangle(instance, c.nearest[instance].prim), c.nearest[instance], dir).shading};
     }
     return s;
   };
@@ -195,117 +196,141 @@ void trace_occlusion(const Job& job, const int* active, ShadePlan* plans, Counts
   }
 }
 
+// One packet of a pixel's samples in flight: the rays, and per lane what it has gathered.
+struct Packet {
+  RTCRayHit16 rays;
+  QueryContext ctx;
+  alignas(64) int valid[kPacket];  // Embree loads it as one vector
+  Eigen::Vector3f dir[kPacket], colour[kPacket];
+  float through[kPacket];  // the share of the background still seen through what was met
+  int layer[kPacket];      // surfaces passed through so far
+  Hit hits[kPacket];
+  Surface surfaces[kPacket];
+  ShadePlan plans[kPacket];
+  int shaded[kPacket];
+  int active = 0;
+};
+
+// Camera rays for samples base .. base + 15 of pixel (x, y) (lanes past n invalid).
+void start_packet(const Job& job, int x, int y, const PatternTable::Pick& film, std::uint32_t base, std::uint32_t n,
+                  Packet& p) {
+  const RenderOptions& o = job.options;
+  RTCRayHit16& rays = p.rays;
+  p.active = 0;
+  for (int k = 0; k < kPacket; ++k) {
+    const std::uint32_t s = base + static_cast<std::uint32_t>(k);
+    p.valid[k] = s < n ? -1 : 0;
+    if (s >= n) continue;
+    const Eigen::Vector2f u = film[s];
+    const CameraRay ray = job.rays(static_cast<float>(x) + 0.5f + tent(u.x(), o.filter_radius),
+                                   static_cast<float>(y) + 0.5f + tent(u.y(), o.filter_radius));
+    p.dir[k] = ray.direction;
+    rays.ray.org_x[k] = ray.origin.x();
+    rays.ray.org_y[k] = ray.origin.y();
+    rays.ray.org_z[k] = ray.origin.z();
+    rays.ray.dir_x[k] = ray.direction.x();
+    rays.ray.dir_y[k] = ray.direction.y();
+    rays.ray.dir_z[k] = ray.direction.z();
+    rays.ray.tnear[k] = 0.0f;
+    rays.ray.tfar[k] = job.tracer.floor_distance(ray.origin, ray.direction);
+    rays.ray.time[k] = 0.0f;
+    rays.ray.mask[k] = ~0u;
+    rays.ray.id[k] = static_cast<unsigned>(k);
+    rays.ray.flags[k] = 0;
+    rays.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+    p.ctx.skip[k] = 0;
+    p.colour[k].setZero();
+    p.through[k] = 1.0f;
+    p.layer[k] = 0;
+    ++p.active;
+  }
+}
+
+// What each lane's hit needs lit: its surface and its shadow and light rays (p.plans).
+void plan_hits(const Job& job, PixelPatterns& patterns, std::uint32_t base, Packet& p, Counts& counts) {
+  for (int k = 0; k < kPacket; ++k) {
+    p.shaded[k] = 0;
+    if (!p.valid[k]) continue;
+    const Hit& h = p.hits[k] = job.tracer.hit(p.rays, k);
+    const std::uint32_t s = base + static_cast<std::uint32_t>(k);
+    if (h.instance == kFloorHit) {
+      const Eigen::Vector3f origin(p.rays.ray.org_x[k], p.rays.ray.org_y[k], p.rays.ray.org_z[k]);
+      Eigen::Vector3f at = origin + h.t * p.dir[k];
+      at.y() = job.world.floor.height;
+      plan_floor(job.tracer, job.lighting, at, p.dir[k], patterns.shade(p.layer[k], s), p.plans[k]);
+    } else if (h.instance >= 0) {
+      p.surfaces[k] = instance_surface(job.tracer.triangle(h.instance, h.prim), h, p.dir[k]);
+      plan_instance(job.tracer, job.lighting, p.surfaces[k], patterns.shade(p.layer[k], s), p.plans[k]);
+    } else {
+      continue;
+    }
+    p.shaded[k] = -1;
+    counts.culled += p.plans[k].culled;
+  }
+}
+
+// Adds each lane's lit hit to its colour; a lane behind a ghost goes on from the hit as the next
+// packet's ray, the others are done.
+void finish_hits(const Job& job, Packet& p) {
+  for (int k = 0; k < kPacket; ++k) {
+    if (!p.valid[k]) continue;
+    const Hit& h = p.hits[k];
+    bool done = true;
+    if (h.instance == kFloorHit) {
+      const FloorShade f = finish_floor(job.lighting, job.world.floor, p.plans[k]);
+      if (job.world.floor.shadow_catcher) {
+        p.through[k] *= 1.0f - f.shadow;  // black, premultiplied: adds no colour
+      } else {
+        p.colour[k] += p.through[k] * f.radiance;
+        p.through[k] = 0.0f;
+      }
+    } else if (h.instance >= 0) {
+      const Instance& instance = job.world.instances[h.instance];
+      const Eigen::Vector3f c = finish_instance(job.lighting, instance, p.surfaces[k], p.dir[k], p.plans[k]);
+      p.colour[k] += (p.through[k] * instance.opacity) * c;
+      p.through[k] *= 1.0f - instance.opacity;
+      if (instance.opacity < 1.0f && ++p.layer[k] < job.options.max_layers) {
+        done = false;
+        p.ctx.skip[k] |= std::uint64_t{1} << h.instance;
+        p.rays.ray.tnear[k] = h.t;
+        p.rays.ray.tfar[k] = job.tracer.floor_distance(
+            Eigen::Vector3f(p.rays.ray.org_x[k], p.rays.ray.org_y[k], p.rays.ray.org_z[k]), p.dir[k]);
+        p.rays.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      }
+    }
+    if (done) {
+      p.valid[k] = 0;
+      --p.active;
+    }
+  }
+}
+
 // The filtered, composited value of pixel (x, y): premultiplied RGBA into out[0..3]. The
 // pixel's samples go 16 at a time: camera rays as one packet, then for each surface they meet
 // the occlusion packets, then the lanes behind ghosts go on as the next packet.
 void shade_pixel(const Job& job, int x, int y, float* out, Counts& counts) {
-  const RenderOptions& o = job.options;
-  const Tracer& tracer = job.tracer;
-  const auto pixel = static_cast<std::uint32_t>(y * o.width + x);
-  const auto n = static_cast<std::uint32_t>(o.spp);
+  const auto pixel = static_cast<std::uint32_t>(y * job.options.width + x);
+  const auto n = static_cast<std::uint32_t>(job.options.spp);
   PixelPatterns patterns(job.patterns, pixel);
   const PatternTable::Pick film = patterns.film();
-  RTCRayHit16 rays;
-  QueryContext ctx;
-  rtcInitIntersectContext(&ctx.rtc);
-  ctx.rtc.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  Packet p;
+  rtcInitIntersectContext(&p.ctx.rtc);
+  p.ctx.rtc.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   Eigen::Vector3f sum = Eigen::Vector3f::Zero();
   float transmitted = 0.0f;
   for (std::uint32_t base = 0; base < n; base += kPacket) {
-    alignas(64) int valid[kPacket];  // Embree loads it as one vector
-    Eigen::Vector3f dir[kPacket], colour[kPacket];
-    float through[kPacket];
-    int layer[kPacket];
-    Hit hits[kPacket];
-    Surface surfaces[kPacket];
-    ShadePlan plans[kPacket];
-    int shaded[kPacket];
-    int active = 0;
-    for (int k = 0; k < kPacket; ++k) {
-      const std::uint32_t s = base + static_cast<std::uint32_t>(k);
-      valid[k] = s < n ? -1 : 0;
-      if (s >= n) continue;
-      const Eigen::Vector2f u = film[s];
-      const CameraRay ray = job.rays(static_cast<float>(x) + 0.5f + tent(u.x(), o.filter_radius),
-                                     static_cast<float>(y) + 0.5f + tent(u.y(), o.filter_radius));
-      dir[k] = ray.direction;
-      rays.ray.org_x[k] = ray.origin.x();
-      rays.ray.org_y[k] = ray.origin.y();
-      rays.ray.org_z[k] = ray.origin.z();
-      rays.ray.dir_x[k] = ray.direction.x();
-      rays.ray.dir_y[k] = ray.direction.y();
-      rays.ray.dir_z[k] = ray.direction.z();
-      rays.ray.tnear[k] = 0.0f;
-      rays.ray.tfar[k] = tracer.floor_distance(ray.origin, ray.direction);
-      rays.ray.time[k] = 0.0f;
-      rays.ray.mask[k] = ~0u;
-      rays.ray.id[k] = static_cast<unsigned>(k);
-      rays.ray.flags[k] = 0;
-      rays.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-      ctx.skip[k] = 0;
-      colour[k].setZero();
-      through[k] = 1.0f;
-      layer[k] = 0;
-      ++active;
-    }
-    counts.camera += active;
-    while (active > 0) {
-      tracer.intersect16(valid, rays, ctx);
-      for (int k = 0; k < kPacket; ++k) {
-        shaded[k] = 0;
-        if (!valid[k]) continue;
-        const Hit& h = hits[k] = tracer.hit(rays, k);
-        const std::uint32_t s = base + static_cast<std::uint32_t>(k);
-        if (h.instance == kFloorHit) {
-          const Eigen::Vector3f origin(rays.ray.org_x[k], rays.ray.org_y[k], rays.ray.org_z[k]);
-          Eigen::Vector3f p = origin + h.t * dir[k];
-          p.y() = job.world.floor.height;
-          plan_floor(tracer, job.lighting, p, dir[k], patterns.shade(layer[k], s), plans[k]);
-        } else if (h.instance >= 0) {
-          surfaces[k] = instance_surface(tracer.triangle(h.instance, h.prim), h, dir[k]);
-          plan_instance(tracer, job.lighting, surfaces[k], patterns.shade(layer[k], s), plans[k]);
-        } else {
-          continue;
-        }
-        shaded[k] = -1;
-        counts.culled += plans[k].culled;
-      }
-      trace_occlusion(job, shaded, plans, counts);
-      for (int k = 0; k < kPacket; ++k) {
-        if (!valid[k]) continue;
-        const Hit& h = hits[k];
-        bool done = true;
-        if (h.instance == kFloorHit) {
-          const FloorShade f = finish_floor(job.lighting, job.world.floor, plans[k]);
-          if (job.world.floor.shadow_catcher) {
-            through[k] *= 1.0f - f.shadow;  // black, premultiplied: adds no colour
-          } else {
-            colour[k] += through[k] * f.radiance;
-            through[k] = 0.0f;
-          }
-        } else if (h.instance >= 0) {
-          const Instance& instance = job.world.instances[h.instance];
-          const Eigen::Vector3f c = finish_instance(job.lighting, instance, surfaces[k], dir[k], plans[k]);
-          colour[k] += (through[k] * instance.opacity) * c;
-          through[k] *= 1.0f - instance.opacity;
-          if (instance.opacity < 1.0f && ++layer[k] < o.max_layers) {
-            done = false;
-            ctx.skip[k] |= std::uint64_t{1} << h.instance;
-            rays.ray.tnear[k] = h.t;
-            rays.ray.tfar[k] = tracer.floor_distance(Eigen::Vector3f(rays.ray.org_x[k], rays.ray.org_y[k], rays.ray.org_z[k]), dir[k]);
-            rays.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
-          }
-        }
-        if (done) {
-          valid[k] = 0;
-          --active;
-        }
-      }
-      counts.continuation += active;
+    start_packet(job, x, y, film, base, n, p);
+    counts.camera += p.active;
+    while (p.active > 0) {
+      job.tracer.intersect16(p.valid, p.rays, p.ctx);
+      plan_hits(job, patterns, base, p, counts);
+      trace_occlusion(job, p.shaded, p.plans, counts);
+      finish_hits(job, p);
+      counts.continuation += p.active;
     }
     for (std::uint32_t k = 0; k < kPacket && base + k < n; ++k) {
-      sum += colour[k];
-      transmitted += through[k];
+      sum += p.colour[k];
+      transmitted += p.through[k];
     }
   }
   const float inv = 1.0f / static_cast<float>(n);
@@ -331,7 +356,12 @@ Frame Renderer::render(const World& world, const Camera& camera, const RenderOpt
   }
   Frame frame;
   frame.stats.build_seconds = tracer_->sync(world);
-  const Job job{world,          camera, options, *tracer_, Lighting(world), CameraRays(camera, options.width, options.height),
+  const Job job{world,
+                camera,
+                options,
+                *tracer_,
+                Lighting(world),
+                CameraRays(camera, options.width, options.height),
                 PatternTable(static_cast<std::uint32_t>(options.spp), options.seed)};
 
   const int w = options.width, h = options.height;
@@ -362,7 +392,8 @@ Frame Renderer::render(const World& world, const Camera& camera, const RenderOpt
             const CentreSample c =
                 probe(job, static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f, local, &frame.mask[i]);
             if (c.front.label != kNoInstance) {
-              const Eigen::Vector3f dir = job.rays(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f).direction;
+              const Eigen::Vector3f dir =
+                  job.rays(static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f).direction;
               frame.depth[i] = c.front.t * dir.dot(camera.forward);
               frame.normal[i] = c.front.normal;
               if (c.front.label >= 0) {
@@ -390,7 +421,8 @@ Frame Renderer::render(const World& world, const Camera& camera, const RenderOpt
     };
     outline_counts.probe = draw_outline(centres, centre_probe, world, camera, options, frame.rgba);
     counts.push_back(outline_counts);
-    frame.stats.outline_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - outline_start).count();
+    frame.stats.outline_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - outline_start).count();
   }
 
   for (const Counts& c : counts) {

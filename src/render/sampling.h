@@ -93,7 +93,8 @@ inline Eigen::Vector2f cmj(std::uint32_t s, std::uint32_t n, std::uint32_t p) {
   const std::uint32_t sx = permute(s % m, m, p * 0x68bc21ebu);
   const std::uint32_t sy = permute(s / m, rows, p * 0x02e5be93u);
   const float jx = unit_float(s, p * 0x967a889bu), jy = unit_float(s, p * 0x368cc8b7u);
-  const float x = (static_cast<float>(sx) + (static_cast<float>(sy) + jx) / static_cast<float>(rows)) / static_cast<float>(m);
+  const float x =
+      (static_cast<float>(sx) + (static_cast<float>(sy) + jx) / static_cast<float>(rows)) / static_cast<float>(m);
   const float y = (static_cast<float>(s) + jy) / static_cast<float>(n);
   // Rounding can reach 1 in float; keep the half-open interval.
   return {std::min(x, 0x1.fffffep-1f), std::min(y, 0x1.fffffep-1f)};
@@ -116,11 +117,13 @@ class PatternTable {
   PatternTable(std::uint32_t n, std::uint64_t seed)
       : n_(n), count_(std::max(4u, std::min(64u, 65536u / n))), seed_(seed), points_(static_cast<size_t>(n) * count_) {
     for (std::uint32_t p = 0; p < count_; ++p)
-      for (std::uint32_t s = 0; s < n; ++s) points_[static_cast<size_t>(p) * n + s] = cmj(s, n, hash(seed, p, 0xffffffffu, 0));
+      for (std::uint32_t s = 0; s < n; ++s)
+        points_[static_cast<size_t>(p) * n + s] = cmj(s, n, hash(seed, p, 0xffffffffu, 0));
   }
 
   Pick pick(std::uint32_t pixel, std::uint32_t dimension) const {
-    const std::uint64_t h = mix64(mix64(seed_ ^ 0x5851f42d4c957f2dULL) ^ (static_cast<std::uint64_t>(dimension) << 32 | pixel));
+    const std::uint64_t h =
+        mix64(mix64(seed_ ^ 0x5851f42d4c957f2dULL) ^ (static_cast<std::uint64_t>(dimension) << 32 | pixel));
     const auto shift = [](std::uint64_t bits) { return static_cast<float>(bits & 0xffffff) * (1.0f / 16777216.0f); };
     return {&points_[static_cast<size_t>((h >> 48) % count_) * n_], {shift(h), shift(h >> 24)}};
   }

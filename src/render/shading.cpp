@@ -36,7 +36,8 @@ Eigen::Vector3f light_direction(const Lighting::Light& light, const Eigen::Vecto
 
 // The GGX coat's reflected radiance per unit light colour, divided by n.l: pi D G F / (4 n.l n.v),
 // for GGX alpha `alpha`.
-float coat(const Eigen::Vector3f& n, const Eigen::Vector3f& v, const Eigen::Vector3f& l, float alpha, float nl, float nv) {
+float coat(const Eigen::Vector3f& n, const Eigen::Vector3f& v, const Eigen::Vector3f& l, float alpha, float nl,
+           float nv) {
   const Eigen::Vector3f h = (v + l).normalized();
   const float nh = std::max(n.dot(h), 0.0f), vh = std::max(v.dot(h), 0.0f);
   const float a2 = alpha * alpha;
@@ -106,7 +107,8 @@ void no_ray(ShadePlan& plan, int r, const Eigen::Vector3f& direction, float visi
 
 }  // namespace
 
-void plan_instance(const Tracer& tracer, const Lighting& lighting, const Surface& s, const ShadeSamples& u, ShadePlan& plan) {
+void plan_instance(const Tracer& tracer, const Lighting& lighting, const Surface& s, const ShadeSamples& u,
+                   ShadePlan& plan) {
   const Eigen::Vector3f& n = s.shading;
   plan.origin = s.position + tracer.offset() * s.geometric;
   plan.culled = 0;
@@ -124,10 +126,8 @@ void plan_instance(const Tracer& tracer, const Lighting& lighting, const Surface
     }
   }
   const Eigen::Vector3f w = cosine_hemisphere(n, u.ambient);
-  if (s.geometric.dot(w) > 0.0f)
-    plan_ray(tracer, plan, 2, w, lighting.occlusion_distance);
-  else
-    no_ray(plan, 2, w, 0.0f);
+  if (s.geometric.dot(w) > 0.0f) plan_ray(tracer, plan, 2, w, lighting.occlusion_distance);
+  else no_ray(plan, 2, w, 0.0f);
 }
 
 Eigen::Vector3f finish_instance(const Lighting& lighting, const Instance& instance, const Surface& s,
@@ -145,8 +145,8 @@ Eigen::Vector3f finish_instance(const Lighting& lighting, const Instance& instan
     // A glossy coat sees the light's disc, not a point: no highlight narrower than the disc,
     // whose few samples would otherwise sparkle.
     const float alpha = std::max(m.roughness * m.roughness, lighting.lights[i].sin_max);
-    radiance += (plan.visible[i] * nl) *
-                lighting.lights[i].colour.cwiseProduct(diffuse + Eigen::Vector3f::Constant(coat(n, view, l, alpha, nl, nv)));
+    radiance += (plan.visible[i] * nl) * lighting.lights[i].colour.cwiseProduct(
+                                             diffuse + Eigen::Vector3f::Constant(coat(n, view, l, alpha, nl, nv)));
   }
   const float open = plan.visible[2];
   if (open > 0.0f) {
@@ -157,8 +157,8 @@ Eigen::Vector3f finish_instance(const Lighting& lighting, const Instance& instan
   return radiance + instance.desaturation * (Eigen::Vector3f::Constant(luminance(radiance)) - radiance);
 }
 
-void plan_floor(const Tracer& tracer, const Lighting& lighting, const Eigen::Vector3f& point, const Eigen::Vector3f& dir,
-                const ShadeSamples& u, ShadePlan& plan) {
+void plan_floor(const Tracer& tracer, const Lighting& lighting, const Eigen::Vector3f& point,
+                const Eigen::Vector3f& dir, const ShadeSamples& u, ShadePlan& plan) {
   const Eigen::Vector3f n = dir.y() < 0.0f ? Eigen::Vector3f::UnitY() : Eigen::Vector3f(-Eigen::Vector3f::UnitY());
   plan.origin = point + tracer.offset() * n;
   plan.culled = 0;
@@ -168,7 +168,8 @@ void plan_floor(const Tracer& tracer, const Lighting& lighting, const Eigen::Vec
     const Lighting::Light& light = lighting.lights[i];
     const float axis = n.dot(light.direction);
     if (light.on && axis > -light.sin_max)  // some of the disc is above the floor's horizon
-      reachable = axis < light.sin_max || (light.shadows && !tracer.cone_misses_bounds(plan.origin, light.direction, light.sin_max));
+      reachable = axis < light.sin_max ||
+                  (light.shadows && !tracer.cone_misses_bounds(plan.origin, light.direction, light.sin_max));
   }
   if (!reachable) {
     for (int i = 0; i < 2; ++i) {
@@ -184,12 +185,9 @@ void plan_floor(const Tracer& tracer, const Lighting& lighting, const Eigen::Vec
     const Lighting::Light& light = lighting.lights[i];
     const Eigen::Vector3f l = light.on ? light_direction(light, u.light[i]) : light.direction;
     plan.cosine[i] = std::max(0.0f, n.dot(l));
-    if (!light.on || plan.cosine[i] == 0.0f)
-      no_ray(plan, i, l, 0.0f);
-    else if (!light.shadows)
-      no_ray(plan, i, l, 1.0f);
-    else
-      plan_ray(tracer, plan, i, l, kInf);
+    if (!light.on || plan.cosine[i] == 0.0f) no_ray(plan, i, l, 0.0f);
+    else if (!light.shadows) no_ray(plan, i, l, 1.0f);
+    else plan_ray(tracer, plan, i, l, kInf);
   }
   // The floor sees only the sky; nothing farther than the occlusion distance can occlude it.
   if (tracer.distance_to_bounds(point) < lighting.occlusion_distance) {

@@ -77,8 +77,8 @@ void plan_instance(const Tracer& tracer, const Lighting& lighting, const Surface
 Eigen::Vector3f finish_instance(const Lighting& lighting, const Instance& instance, const Surface& surface,
                                 const Eigen::Vector3f& dir, const ShadePlan& plan);
 
-void plan_floor(const Tracer& tracer, const Lighting& lighting, const Eigen::Vector3f& point, const Eigen::Vector3f& dir,
-                const ShadeSamples& u, ShadePlan& plan);
+void plan_floor(const Tracer& tracer, const Lighting& lighting, const Eigen::Vector3f& point,
+                const Eigen::Vector3f& dir, const ShadeSamples& u, ShadePlan& plan);
 struct FloorShade {
   Eigen::Vector3f radiance;
   float shadow = 0.0f;  // 1 - light / unoccluded light, for the shadow catcher

@@ -18,7 +18,8 @@ constexpr float kInf = std::numeric_limits<float>::infinity();
 
 void check_device(RTCDevice device, const char* what) {
   const RTCError e = rtcGetDeviceError(device);
-  if (e != RTC_ERROR_NONE) throw InternalError(std::string("Embree failed to ") + what + " (error " + std::to_string(e) + ")");
+  if (e != RTC_ERROR_NONE)
+    throw InternalError(std::string("Embree failed to ") + what + " (error " + std::to_string(e) + ")");
 }
 
 QueryContext& query(const RTCFilterFunctionNArguments* args) { return *reinterpret_cast<QueryContext*>(args->context); }
@@ -55,10 +56,12 @@ void collect_filter(const RTCFilterFunctionNArguments* args) {
     args->valid[i] = 0;
     const unsigned geom = RTCHitN_geomID(args->hit, args->N, i);
     const unsigned prim = RTCHitN_primID(args->hit, args->N, i);
-    const Hit hit = q.tracer->exact_hit(
-        {static_cast<int>(geom), prim, RTCHitN_u(args->hit, args->N, i), RTCHitN_v(args->hit, args->N, i), RTCRayN_tfar(args->ray, args->N, i)},
-        {RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i), RTCRayN_org_z(args->ray, args->N, i)},
-        {RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i), RTCRayN_dir_z(args->ray, args->N, i)});
+    const Hit hit = q.tracer->exact_hit({static_cast<int>(geom), prim, RTCHitN_u(args->hit, args->N, i),
+                                         RTCHitN_v(args->hit, args->N, i), RTCRayN_tfar(args->ray, args->N, i)},
+                                        {RTCRayN_org_x(args->ray, args->N, i), RTCRayN_org_y(args->ray, args->N, i),
+                                         RTCRayN_org_z(args->ray, args->N, i)},
+                                        {RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
+                                         RTCRayN_dir_z(args->ray, args->N, i)});
     const std::uint64_t bit = std::uint64_t{1} << geom;
     Hit& h = c.nearest[geom];
     if (!(c.mask & bit) || hit.t < h.t || (hit.t == h.t && prim < h.prim)) {
@@ -145,7 +148,8 @@ double Tracer::sync(const World& world) {
     auto* vb = static_cast<float*>(rtcGetGeometryBufferData(s.geometry, RTC_BUFFER_TYPE_VERTEX, 0));
     bool same = !fresh;
     for (int v = 0; v < nv && same; ++v)
-      same = vb[4 * v] == mesh.positions[v].x() && vb[4 * v + 1] == mesh.positions[v].y() && vb[4 * v + 2] == mesh.positions[v].z();
+      same = vb[4 * v] == mesh.positions[v].x() && vb[4 * v + 1] == mesh.positions[v].y() &&
+             vb[4 * v + 2] == mesh.positions[v].z();
     if (!same) {
       for (int v = 0; v < nv; ++v) {
         std::memcpy(vb + 4 * v, mesh.positions[v].data(), 3 * sizeof(float));
@@ -173,8 +177,12 @@ double Tracer::sync(const World& world) {
       for (int t = 0; t < nt; ++t) {
         const Eigen::Vector3i& tri = mesh.triangles[t];
         const Eigen::Vector3f& p0 = mesh.positions[tri[0]];
-        s.shading[t] = {p0, mesh.positions[tri[1]] - p0, mesh.positions[tri[2]] - p0,
-                        mesh.normals[tri[0]], mesh.normals[tri[1]], mesh.normals[tri[2]]};
+        s.shading[t] = {p0,
+                        mesh.positions[tri[1]] - p0,
+                        mesh.positions[tri[2]] - p0,
+                        mesh.normals[tri[0]],
+                        mesh.normals[tri[1]],
+                        mesh.normals[tri[2]]};
       }
       rtcCommitGeometry(s.geometry);
       if (fresh) rtcAttachGeometryByID(scene_, s.geometry, static_cast<unsigned>(i));

@@ -42,10 +42,9 @@
 // such queries as culled, not as rays.
 #pragma once
 
-#include <embree3/rtcore.h>
-
 #include <Eigen/Core>
 #include <cstdint>
+#include <embree3/rtcore.h>
 #include <limits>
 #include <vector>
 
@@ -107,7 +106,8 @@ class Tracer {
   Hit hit(const RTCRayHit16& rays, int lane) const {
     const float t = rays.ray.tfar[lane];
     if (rays.hit.geomID[lane] != RTC_INVALID_GEOMETRY_ID) {
-      const Hit embree{static_cast<int>(rays.hit.geomID[lane]), rays.hit.primID[lane], rays.hit.u[lane], rays.hit.v[lane], t};
+      const Hit embree{static_cast<int>(rays.hit.geomID[lane]), rays.hit.primID[lane], rays.hit.u[lane],
+                       rays.hit.v[lane], t};
       return exact_hit(embree, {rays.ray.org_x[lane], rays.ray.org_y[lane], rays.ray.org_z[lane]},
                        {rays.ray.dir_x[lane], rays.ray.dir_y[lane], rays.ray.dir_z[lane]});
     }

@@ -54,12 +54,14 @@ void validate(const World& world) {
                      std::to_string(kMaxInstances) + " can be drawn together");
   for (size_t i = 0; i < world.instances.size(); ++i) {
     const Instance& in = world.instances[i];
-    const std::string where = "instance " + std::to_string(i) + (in.material.name.empty() ? "" : " (" + in.material.name + ")");
+    const std::string where =
+        "instance " + std::to_string(i) + (in.material.name.empty() ? "" : " (" + in.material.name + ")");
     if (!in.mesh) throw InputError(where + ": no mesh");
     check_mesh(*in.mesh, where);
     check_material(in.material, where);
     if (!(in.opacity > 0.0f && in.opacity <= 1.0f)) throw InputError(where + ": opacity must be in (0, 1]");
-    if (!(in.desaturation >= 0.0f && in.desaturation <= 1.0f)) throw InputError(where + ": desaturation must be in [0, 1]");
+    if (!(in.desaturation >= 0.0f && in.desaturation <= 1.0f))
+      throw InputError(where + ": desaturation must be in [0, 1]");
   }
   if (!std::isfinite(world.floor.height)) throw InputError("floor: the height must be finite");
   if (!world.floor.colour.allFinite() || world.floor.colour.minCoeff() < 0.0f || world.floor.colour.maxCoeff() > 1.0f)

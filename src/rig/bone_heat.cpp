@@ -111,8 +111,9 @@ Eigen::MatrixXd bone_heat_weights(const TriangleMesh& mesh, const std::vector<He
     if (mass[v] == 0) a.coeffRef(v, v) += 1.0;
   // Positive definite for a mesh of real triangles; what still fails comes from the mesh.
   const auto unsolvable = [] {
-    return InputError("the mesh cannot be weighted: heat diffusion over its triangles has no solution "
-                      "(degenerate or far-out-of-range triangles)");
+    return InputError(
+        "the mesh cannot be weighted: heat diffusion over its triangles has no solution "
+        "(degenerate or far-out-of-range triangles)");
   };
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(a);
   if (solver.info() != Eigen::Success) throw unsolvable();

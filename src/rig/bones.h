@@ -26,10 +26,10 @@ namespace synopsis {
 inline constexpr double kColocated = 1e-3;
 
 struct Bone {
-  int joint = -1;     // the joint whose frame moves the bone
-  int owner = -1;     // the joint that owns the first half (see above), or -1
-  int child = -1;     // the joint it ends at, or -1 when it ends at an end site
-  int end_site = -1;  // index into Skeleton::end_sites, or -1
+  int joint = -1;                                   // the joint whose frame moves the bone
+  int owner = -1;                                   // the joint that owns the first half (see above), or -1
+  int child = -1;                                   // the joint it ends at, or -1 when it ends at an end site
+  int end_site = -1;                                // index into Skeleton::end_sites, or -1
   Eigen::Vector3d start = Eigen::Vector3d::Zero();  // in the pose the bones were taken from
   Eigen::Vector3d end = Eigen::Vector3d::Zero();
   double length() const { return (end - start).norm(); }

@@ -44,9 +44,7 @@ struct DualQuaternion {
   }
 
   // For a unit dual quaternion: R x + t, with t = 2 vec(dual * conj(real)).
-  Eigen::Vector3d transform_point(const Eigen::Vector3d& x) const {
-    return rotate(x) + translation();
-  }
+  Eigen::Vector3d transform_point(const Eigen::Vector3d& x) const { return rotate(x) + translation(); }
   Eigen::Vector3d rotate(const Eigen::Vector3d& x) const {
     const Eigen::Vector3d v = real.head<3>();
     const double w = real.w();

@@ -115,6 +115,26 @@ struct HeadShape {
   }
 };
 
+// The trunk as rings along the spine: heights ys, half-widths ws, half-depths ds, and how far in
+// front of the spine's centre line each ring's middle sits; domes close both ends.
+struct TorsoShape {
+  std::vector<Vector3d> line;  // the spine's centre line, rising
+  std::vector<double> ys, ws, ds, ahead;
+  double bottom_dome = 0, top_dome = 0;
+};
+
+// The point of the spine's centre line at height y (its ends continued straight up and down).
+Vector3d centre_at(const std::vector<Vector3d>& line, double y) {
+  if (y <= line.front().y()) return {line.front().x(), y, line.front().z()};
+  for (size_t i = 0; i + 1 < line.size(); ++i)
+    if (y <= line[i + 1].y()) {
+      const double t = (y - line[i].y()) / (line[i + 1].y() - line[i].y());
+      const Vector3d p = line[i] + t * (line[i + 1] - line[i]);
+      return {p.x(), y, p.z()};
+    }
+  return {line.back().x(), y, line.back().z()};
+}
+
 class Mannequin {
  public:
   Mannequin(const Skeleton& skeleton, const MannequinOptions& options)
@@ -144,6 +164,7 @@ class Mannequin {
                    double coordinate_scale = 1.0);
   void add_bone_capsule(int bone, double ra, double rb);
   void add_torso();
+  void add_torso_loft(const TorsoShape& t);
   void add_spine_capsules();
   double shoulder_height() const;
   HeadShape head_shape() const;
@@ -309,10 +330,8 @@ int Mannequin::before(const Bone& b) const {
 // owner's half, the bone's joint, and past the end the child it leads to.
 ChainWeights Mannequin::bone_weights(const Bone& b, double blend_start, double blend_end) const {
   ChainWeights w(before(b));
-  if (b.owner >= 0)
-    w.then(0.5 * b.length(), b.joint, 0.25 * b.length());
-  else
-    w.then(0.0, b.joint, blend_start);
+  if (b.owner >= 0) w.then(0.5 * b.length(), b.joint, 0.25 * b.length());
+  else w.then(0.0, b.joint, blend_start);
   if (b.child >= 0) w.then(b.length(), b.child, blend_end);
   return w;
 }
@@ -354,10 +373,8 @@ void Mannequin::add(const Loft& loft, int sector_count,
     std::vector<std::pair<int, double>> merged;
     for (const auto& [joint, weight] : weights) {
       if (weight <= 0) continue;
-      if (!merged.empty() && merged.back().first == joint)
-        merged.back().second += weight;
-      else
-        merged.emplace_back(joint, weight);
+      if (!merged.empty() && merged.back().first == joint) merged.back().second += weight;
+      else merged.emplace_back(joint, weight);
     }
     influences_.push_back(strongest_influences(merged));
   }
@@ -410,16 +427,7 @@ void Mannequin::add_torso() {
     add_spine_capsules();
     return;
   }
-  auto centre = [&](double y) -> Vector3d {
-    if (y <= line.front().y()) return {line.front().x(), y, line.front().z()};
-    for (size_t i = 0; i + 1 < line.size(); ++i)
-      if (y <= line[i + 1].y()) {
-        const double t = (y - line[i].y()) / (line[i + 1].y() - line[i].y());
-        const Vector3d p = line[i] + t * (line[i + 1] - line[i]);
-        return {p.x(), y, p.z()};
-      }
-    return {line.back().x(), y, line.back().z()};
-  };
+  auto centre = [&](double y) { return centre_at(line, y); };
   // Mean height of the limbs' roots (hip or shoulder joints), their mean distance sideways from
   // the spine and how far in front of it they sit.
   struct Roots {
@@ -464,15 +472,25 @@ void Mannequin::add_torso() {
   // centred on the hip joints (in a CMU skeleton they sit 4 cm in front of the spine), the chest
   // on the shoulders.
   const double top = shoulder_y + 0.45 * deltoid;
-  const std::vector<double> ys = {hip_y - 0.03 * H, hip_y, hip_y + 0.42 * span, hip_y + 0.76 * span, shoulder_y, top};
-  const std::vector<double> ws = {0.85 * hip_w, hip_w, 0.76 * hip_w, chest_w, 0.86 * shoulder_w, 0.8 * shoulder_w};
-  const std::vector<double> ds = {0.8 * hip_d, hip_d, 0.92 * hip_d, chest_d, 0.8 * chest_d, 0.7 * chest_d};
-  const std::vector<double> ahead = {hips.ahead,      hips.ahead,      0.5 * (hips.ahead + shoulders.ahead),
-                                     shoulders.ahead, shoulders.ahead, shoulders.ahead};
+  TorsoShape t;
+  t.ys = {hip_y - 0.03 * H, hip_y, hip_y + 0.42 * span, hip_y + 0.76 * span, shoulder_y, top};
+  t.ws = {0.85 * hip_w, hip_w, 0.76 * hip_w, chest_w, 0.86 * shoulder_w, 0.8 * shoulder_w};
+  t.ds = {0.8 * hip_d, hip_d, 0.92 * hip_d, chest_d, 0.8 * chest_d, 0.7 * chest_d};
+  t.ahead = {hips.ahead,      hips.ahead,      0.5 * (hips.ahead + shoulders.ahead),
+             shoulders.ahead, shoulders.ahead, shoulders.ahead};
   // The top slopes up from the shoulders towards the neck, but stops short of the chin.
-  const double bottom_dome = 0.03 * H;
-  const double top_dome = std::clamp(0.9 * (head_.lowest() - top), 0.015 * H, 0.05 * H);
+  t.bottom_dome = 0.03 * H;
+  t.top_dome = std::clamp(0.9 * (head_.lowest() - top), 0.015 * H, 0.05 * H);
+  t.line = std::move(line);
+  add_torso_loft(t);
+}
 
+// The trunk's loft from its shape, weighted by height along the spine.
+void Mannequin::add_torso_loft(const TorsoShape& t) {
+  const double H = plan_.height;
+  const std::vector<double>&ys = t.ys, &ws = t.ws, &ds = t.ds, &ahead = t.ahead;
+  const double bottom_dome = t.bottom_dome, top_dome = t.top_dome;
+  auto centre = [&](double y) { return centre_at(t.line, y); };
   const Vector3d side = plan_.lateral, front = kUp.cross(plan_.lateral);  // side x front = up
   auto middle = [&](double y, double at) -> Vector3d { return centre(at) + through(ys, ahead, y) * plan_.forward; };
   Loft loft;
@@ -600,10 +618,8 @@ void Mannequin::add_limb(const Limb& limb) {
   add_bone_capsule(limb.upper(), root, middle);
   add_bone_capsule(limb.lower(), middle, end);
   if (!limb.has_extremity()) return;
-  if (leg)
-    add_foot(limb, end);
-  else
-    add_hand(limb, end);
+  if (leg) add_foot(limb, end);
+  else add_hand(limb, end);
 }
 
 // A mitten along the hand's bones, stretched to at least 3/4 of the forearm (a cgspeed hand is

@@ -12,8 +12,8 @@ namespace synopsis {
 
 struct TriangleMesh {
   std::vector<Eigen::Vector3f> positions;
-  std::vector<Eigen::Vector3f> normals;     // unit length, one per position
-  std::vector<Eigen::Vector3i> triangles;   // indices into positions
+  std::vector<Eigen::Vector3f> normals;    // unit length, one per position
+  std::vector<Eigen::Vector3i> triangles;  // indices into positions
 
   int vertex_count() const { return static_cast<int>(positions.size()); }
   int triangle_count() const { return static_cast<int>(triangles.size()); }

@@ -1,11 +1,10 @@
 #include "rig/obj_mesh.h"
 
-#include <tiny_obj_loader.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <string>
+#include <tiny_obj_loader.h>
 #include <vector>
 
 #include "rig/vertex_normals.h"
@@ -22,7 +21,8 @@ namespace {
 // A line of tinyobjloader's skin-weight extension ("vw joint weight ..."), from `begin`.
 bool weight_line(const std::string& text, size_t begin, size_t end) {
   const size_t i = text.find_first_not_of(" \t", begin);
-  return i != std::string::npos && i + 2 < end && text[i] == 'v' && text[i + 1] == 'w' && (text[i + 2] == ' ' || text[i + 2] == '\t');
+  return i != std::string::npos && i + 2 < end && text[i] == 'v' && text[i + 1] == 'w' &&
+         (text[i + 2] == ' ' || text[i + 2] == '\t');
 }
 
 // The triangles the faces will make, counted on the text: "f a b c d" is 2. Refuses a face of more
@@ -47,8 +47,9 @@ bool check_faces(const std::string& file, const std::string& text) {
         i = text.find_first_of(" \t\r\n", i);
       }
       if (corners > kMaxFaceCorners)
-        throw InputError(file, line, 0, "a face of " + std::to_string(corners) + " corners; expected at most " +
-                                            std::to_string(kMaxFaceCorners));
+        throw InputError(
+            file, line, 0,
+            "a face of " + std::to_string(corners) + " corners; expected at most " + std::to_string(kMaxFaceCorners));
       triangles += std::max<std::int64_t>(0, corners - 2);
       if (triangles > limit(Limit::kTriangles))
         throw InputError(file, line, 0, "too many triangles: " + over_limit(Limit::kTriangles));
@@ -101,7 +102,8 @@ TriangleMesh parse_obj_mesh(const std::string& path, const std::string& text) {
       Eigen::Vector3i t;
       for (int k = 0; k < 3; ++k) {
         const int i = shape.mesh.indices[at + static_cast<size_t>(k)].vertex_index;
-        if (i < 0 || i >= count) fail(path, "a face uses vertex " + std::to_string(i + 1) + " of " + std::to_string(count));
+        if (i < 0 || i >= count)
+          fail(path, "a face uses vertex " + std::to_string(i + 1) + " of " + std::to_string(count));
         if (index[static_cast<size_t>(i)] < 0) {
           index[static_cast<size_t>(i)] = mesh.vertex_count();
           const size_t b = 3 * static_cast<size_t>(i);

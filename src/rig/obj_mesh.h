@@ -2,8 +2,9 @@
 // character rig binds (obj_rig.h).
 //
 // Polygons are triangulated; only positions and faces are used (vertices no face uses are
-// dropped; tinyobjloader's skin-weight lines "vw" are skipped before it reads the text); normals are computed from the triangles (vertex_normals.h), since OBJ normals are
-// optional and often per-corner. Coordinates are taken as they are in the file.
+// dropped; tinyobjloader's skin-weight lines "vw" are skipped before it reads the text); normals are computed from the
+// triangles (vertex_normals.h), since OBJ normals are optional and often per-corner. Coordinates are taken as they are
+// in the file.
 //
 // Limits (util/limits.h): the file at most kFileBytes, at most kTriangles triangles after
 // triangulation, a face at most kMaxFaceCorners corners; the faces are counted before

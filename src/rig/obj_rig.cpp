@@ -67,7 +67,9 @@ JointMap parse_joint_map(const std::string& file, const std::string& text) {
   return map;
 }
 
-JointMap read_joint_map(const std::string& path) { return parse_joint_map(path, read_text_file(path, Limit::kSettingsBytes)); }
+JointMap read_joint_map(const std::string& path) {
+  return parse_joint_map(path, read_text_file(path, Limit::kSettingsBytes));
+}
 
 ReferencePoints parse_reference_points(const std::string& file, const std::string& text) {
   ReferencePoints points;
@@ -86,7 +88,9 @@ ReferencePoints parse_reference_points(const std::string& file, const std::strin
   return points;
 }
 
-ReferencePoints read_reference_points(const std::string& path) { return parse_reference_points(path, read_text_file(path)); }
+ReferencePoints read_reference_points(const std::string& path) {
+  return parse_reference_points(path, read_text_file(path));
+}
 
 Rig bind_obj_mesh(const fs::path& obj, const Skeleton& skeleton, const ObjBindOptions& options, ObjBindReport* report) {
   const JointMap map = read_joint_map(options.joint_map.string());
@@ -101,22 +105,28 @@ Rig bind_obj_mesh(const fs::path& obj, const Skeleton& skeleton, const ObjBindOp
   }
 }
 
-Rig bind_mesh(TriangleMesh mesh, const Skeleton& skeleton, const JointMap& map, const ReferencePoints& points, ObjBindReport* report) {
-  SYNOPSIS_CHECK(skeleton.valid());
+namespace {
+
+// ---- The map, checked against the skeleton and the points: where each joint and end site is on
+// the mesh, and which joints are carried rigidly (keep_proportions) and by which joint.
+struct MapTargets {
+  PoseTargets targets;
+  std::vector<int> carrier;  // per joint: the rigid ancestor (or itself) that carries it, or -1
+};
+
+MapTargets map_targets(const Skeleton& skeleton, const JointMap& map, const ReferencePoints& points, double size) {
   const int n = skeleton.joint_count();
   const std::string& mf = map.file;
-
-  // ---- The map, checked against the skeleton and the points.
   for (const auto& [name, point] : map.joints)
     if (skeleton.find(name) < 0) fail(mf, "\"joints\" names '" + name + "', which the skeleton has no joint of");
   auto point_of = [&](const std::string& key, const std::string& name, const std::string& point) {
     const auto it = points.find(point);
     if (it == points.end())
-      fail(mf,
-           "\"" + key + "\": '" + name + "' maps to '" + point + "', which " + map.points + " does not list");
+      fail(mf, "\"" + key + "\": '" + name + "' maps to '" + point + "', which " + map.points + " does not list");
     return it->second;
   };
-  PoseTargets targets;
+  MapTargets out;
+  PoseTargets& targets = out.targets;
   targets.joints.resize(n);
   targets.end_sites.resize(skeleton.end_sites.size());
   std::vector<std::string> point_names(n);
@@ -127,7 +137,6 @@ Rig bind_mesh(TriangleMesh mesh, const Skeleton& skeleton, const JointMap& map, 
     point_names[j] = it->second;
     targets.joints[j] = point_of("joints", it->first, it->second);
   }
-  const double size = skeleton_size(skeleton);
   for (int j = 1; j < n; ++j) {
     const int p = skeleton.parents[j];
     const bool same = point_names[j] == point_names[p];
@@ -150,7 +159,8 @@ Rig bind_mesh(TriangleMesh mesh, const Skeleton& skeleton, const JointMap& map, 
     targets.end_sites[site] = point_of("end_sites", name, point);
   }
   std::vector<bool> rigid(n, false);  // carried without stretching, and by which joint
-  std::vector<int> carrier(n, -1);
+  std::vector<int>& carrier = out.carrier;
+  carrier.assign(n, -1);
   for (const std::string& name : map.keep_proportions) {
     const int j = skeleton.find(name);
     if (j < 0) fail(mf, "\"keep_proportions\" names '" + name + "', which the skeleton has no joint of");
@@ -160,40 +170,63 @@ Rig bind_mesh(TriangleMesh mesh, const Skeleton& skeleton, const JointMap& map, 
     const int p = skeleton.parents[j];
     carrier[j] = p >= 0 && carrier[p] >= 0 ? carrier[p] : rigid[j] ? j : -1;
   }
+  return out;
+}
 
-  // ---- The bind pose: the skeleton turned to the mesh's bones.
-  const WorldPose bind = pose_with_rotations(skeleton, fit_rotations(skeleton, targets), skeleton.offsets[0]);
-  const std::vector<Bone> bones = skeleton_bones(skeleton, bind);
-  auto mesh_end = [&](const Bone& b) -> std::optional<Vector3d> {
-    return b.child >= 0 ? targets.joints[b.child] : targets.end_sites[b.end_site];
-  };
+// ---- The bind pose: the skeleton turned to the mesh's bones, and the mesh scaled and moved onto
+// it (mesh point x goes to scale x + shift).
+struct BindPlacement {
+  WorldPose bind;
+  std::vector<Bone> bones;
+  double scale = 1.0;
+  Vector3d shift = Vector3d::Zero();
+  Vector3d operator()(const Vector3d& x) const { return scale * x + shift; }
+};
+
+// The mesh end of a bone: its child's point or its end site's, if the map gives one.
+std::optional<Vector3d> mesh_end(const PoseTargets& targets, const Bone& b) {
+  return b.child >= 0 ? targets.joints[b.child] : targets.end_sites[b.end_site];
+}
+
+BindPlacement bind_placement(const Skeleton& skeleton, const PoseTargets& targets, const std::string& mf) {
+  const int n = skeleton.joint_count();
+  BindPlacement out;
+  out.bind = pose_with_rotations(skeleton, fit_rotations(skeleton, targets), skeleton.offsets[0]);
+  out.bones = skeleton_bones(skeleton, out.bind);
   double bind_length = 0, mesh_length = 0;
-  for (const Bone& b : bones)
-    if (const std::optional<Vector3d> end = mesh_end(b)) {
+  for (const Bone& b : out.bones)
+    if (const std::optional<Vector3d> end = mesh_end(targets, b)) {
       bind_length += b.length();
       mesh_length += (*end - *targets.joints[b.joint]).norm();
     }
   if (!(mesh_length > 0)) fail(mf, "no bone of the skeleton has reference points at both ends; cannot scale the mesh");
-  const double scale = bind_length / mesh_length;
-  Vector3d shift = Vector3d::Zero();
-  for (int j = 0; j < n; ++j) shift += bind.positions[j] - scale * *targets.joints[j];
-  shift /= n;
-  auto place = [&](const Vector3d& x) -> Vector3d { return scale * x + shift; };
-  for (Eigen::Vector3f& p : mesh.positions) p = place(p.cast<double>()).cast<float>();  // normals stay
-  if (report) {
-    report->scale = scale;
-    report->reference_points.clear();
-    for (int j = 0; j < n; ++j) report->reference_points.push_back(place(*targets.joints[j]));
-  }
+  out.scale = bind_length / mesh_length;
+  for (int j = 0; j < n; ++j) out.shift += out.bind.positions[j] - out.scale * *targets.joints[j];
+  out.shift /= n;
+  return out;
+}
 
-  // ---- Heat sources: the mesh's bones (an owned bone as two halves), and how each moves onto
-  // the skeleton's.
-  std::vector<HeatBone> sources;
-  std::vector<int> driver;
-  std::vector<BoneFit> fits;
+// ---- Heat sources: the mesh's bones (an owned bone as two halves), and how each moves onto the
+// skeleton's.
+struct HeatSources {
+  std::vector<HeatBone> bones;
+  std::vector<int> driver;    // the joint each source moves with
+  std::vector<BoneFit> fits;  // how it moves onto the skeleton's bone
+};
+
+HeatSources heat_sources(const Skeleton& skeleton, const MapTargets& mapped, const BindPlacement& place, double size) {
+  const int n = skeleton.joint_count();
+  const PoseTargets& targets = mapped.targets;
+  const std::vector<int>& carrier = mapped.carrier;
+  const WorldPose& bind = place.bind;
+  const std::vector<Bone>& bones = place.bones;
+  HeatSources out;
+  std::vector<HeatBone>& sources = out.bones;
+  std::vector<int>& driver = out.driver;
+  std::vector<BoneFit>& fits = out.fits;
   for (const Bone& b : bones) {
     const Vector3d start = place(*targets.joints[b.joint]);
-    const std::optional<Vector3d> end_target = mesh_end(b);
+    const std::optional<Vector3d> end_target = mesh_end(targets, b);
     const Vector3d end = end_target ? place(*end_target) : Vector3d(start + (b.end - b.start));
     BoneFit fit;
     if (carrier[b.joint] >= 0) {
@@ -225,7 +258,8 @@ Rig bind_mesh(TriangleMesh mesh, const Skeleton& skeleton, const JointMap& map, 
     std::vector<Vector3d> ends;
     for (const Bone& b : bones)
       if (b.owner == j)
-        ends.push_back(mesh_end(b) ? place(*mesh_end(b)) : place(*targets.joints[b.joint]) + (b.end - b.start));
+        ends.push_back(mesh_end(targets, b) ? place(*mesh_end(targets, b))
+                                            : place(*targets.joints[b.joint]) + (b.end - b.start));
     double best = -1;
     Vector3d middle = start;
     for (size_t a = 0; a < ends.size(); ++a)
@@ -244,9 +278,16 @@ Rig bind_mesh(TriangleMesh mesh, const Skeleton& skeleton, const JointMap& map, 
     driver.push_back(j);
     fits.push_back(fit);
   }
-  const Eigen::MatrixXd heat = bone_heat_weights(mesh, sources);
+  return out;
+}
 
-  // ---- Fit the mesh to the skeleton's proportions, and keep the strongest joints.
+// ---- Fit the mesh to the skeleton's proportions, and keep the strongest joints.
+std::vector<VertexInfluences> fit_vertices(TriangleMesh* mesh_out, const Eigen::MatrixXd& heat, const HeatSources& hs,
+                                           int n) {
+  TriangleMesh& mesh = *mesh_out;
+  const std::vector<HeatBone>& sources = hs.bones;
+  const std::vector<int>& driver = hs.driver;
+  const std::vector<BoneFit>& fits = hs.fits;
   std::vector<VertexInfluences> influences(mesh.positions.size());
   std::vector<double> by_joint(n);
   for (int v = 0; v < mesh.vertex_count(); ++v) {
@@ -277,7 +318,27 @@ Rig bind_mesh(TriangleMesh mesh, const Skeleton& skeleton, const JointMap& map, 
     if (kept.empty()) kept.emplace_back(ranked.front().first, 1.0);
     influences[v] = strongest_influences(kept);
   }
-  return make_rig(std::move(mesh), std::move(influences), bind);
+  return influences;
+}
+
+}  // namespace
+
+Rig bind_mesh(TriangleMesh mesh, const Skeleton& skeleton, const JointMap& map, const ReferencePoints& points,
+              ObjBindReport* report) {
+  SYNOPSIS_CHECK(skeleton.valid());
+  const double size = skeleton_size(skeleton);
+  const MapTargets mapped = map_targets(skeleton, map, points, size);
+  const BindPlacement place = bind_placement(skeleton, mapped.targets, map.file);
+  for (Eigen::Vector3f& p : mesh.positions) p = place(p.cast<double>()).cast<float>();  // normals stay
+  if (report) {
+    report->scale = place.scale;
+    report->reference_points.clear();
+    for (const std::optional<Vector3d>& t : mapped.targets.joints) report->reference_points.push_back(place(*t));
+  }
+  const HeatSources sources = heat_sources(skeleton, mapped, place, size);
+  const Eigen::MatrixXd heat = bone_heat_weights(mesh, sources.bones);
+  std::vector<VertexInfluences> influences = fit_vertices(&mesh, heat, sources, skeleton.joint_count());
+  return make_rig(std::move(mesh), std::move(influences), place.bind);
 }
 
 }  // namespace synopsis

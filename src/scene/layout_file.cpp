@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "util/text_scanner.h"
-#include "util/json_reader.h"
 #include "util/error.h"
+#include "util/json_reader.h"
 #include "util/limits.h"
+#include "util/text_scanner.h"
 
 namespace synopsis {
 
@@ -139,8 +139,7 @@ PageTemplate parse_layout(const std::string& file, const std::string& text) {
   for (const std::string& k : kinds)
     if (root.has(k)) given.push_back(k);
   root.reject_unknown_keys();
-  if (given.empty())
-    throw InputError(file + ": expected a panel arrangement: one of \"grid\", \"rows\" or \"panels\"");
+  if (given.empty()) throw InputError(file + ": expected a panel arrangement: one of \"grid\", \"rows\" or \"panels\"");
   if (given.size() > 1)
     root.fail(given[1], "one panel arrangement only, found both \"" + given[0] + "\" and \"" + given[1] + "\"");
 
@@ -173,8 +172,10 @@ PageTemplate parse_layout(const std::string& file, const std::string& text) {
       if (r.size() != 4) p.fail("rect", rect_form);
       if (r[2] <= 0.0 || r[3] <= 0.0)
         p.fail("rect", "a positive width and height, found " + shown(r[2]) + " x " + shown(r[3]));
-      if (r[0] + r[2] > 1.0 + kSnap) p.fail("rect", "x + width <= 1 (inside the panel area), found " + shown(r[0] + r[2]));
-      if (r[1] + r[3] > 1.0 + kSnap) p.fail("rect", "y + height <= 1 (inside the panel area), found " + shown(r[1] + r[3]));
+      if (r[0] + r[2] > 1.0 + kSnap)
+        p.fail("rect", "x + width <= 1 (inside the panel area), found " + shown(r[0] + r[2]));
+      if (r[1] + r[3] > 1.0 + kSnap)
+        p.fail("rect", "y + height <= 1 (inside the panel area), found " + shown(r[1] + r[3]));
       PanelSlot slot{r[0], r[1], std::min(r[2], 1.0 - r[0]), std::min(r[3], 1.0 - r[1]), std::nullopt};
       if (p.has("caption")) {
         slot.caption = p.text("caption", "");
@@ -186,8 +187,8 @@ PageTemplate parse_layout(const std::string& file, const std::string& text) {
         const double ox = std::min(slot.x + slot.width, q.x + q.width) - std::max(slot.x, q.x);
         const double oy = std::min(slot.y + slot.height, q.y + q.height) - std::max(slot.y, q.y);
         if (ox > kHairline && oy > kHairline)
-          p.fail("rect", "a rect that does not overlap /panels/" + std::to_string(j) + ", found them sharing " + shown(ox) +
-                             " x " + shown(oy) + " of the panel area");
+          p.fail("rect", "a rect that does not overlap /panels/" + std::to_string(j) + ", found them sharing " +
+                             shown(ox) + " x " + shown(oy) + " of the panel area");
       }
       t.panels.push_back(slot);
     }
@@ -198,7 +199,9 @@ PageTemplate parse_layout(const std::string& file, const std::string& text) {
   return t;
 }
 
-PageTemplate read_layout_file(const std::string& path) { return parse_layout(path, read_text_file(path, Limit::kSettingsBytes)); }
+PageTemplate read_layout_file(const std::string& path) {
+  return parse_layout(path, read_text_file(path, Limit::kSettingsBytes));
+}
 
 PageTemplate grid_template(int rows, int columns) {
   SYNOPSIS_CHECK(rows >= 1 && columns >= 1 && rows * columns <= int_limit(Limit::kPanels));
@@ -252,10 +255,12 @@ PagePlacement place_page(const PageTemplate& layout, int width, int height) {
   if (width < kMinPageSide || height < kMinPageSide || width > largest || height > largest)
     throw InputError(page_prefix(layout) + "a page of " + size_text(width, height) + " px: expected sides in [" +
                      std::to_string(kMinPageSide) + ", " + std::to_string(largest) + "]" +
-                     (width > largest || height > largest ? std::string(" (") + limit_variable(Limit::kImageSide) + " raises the largest)" : ""));
+                     (width > largest || height > largest
+                          ? std::string(" (") + limit_variable(Limit::kImageSide) + " raises the largest)"
+                          : ""));
   if (static_cast<std::int64_t>(width) * height > limit(Limit::kImagePixels))
-    throw InputError(page_prefix(layout) + "a page of " + size_text(width, height) + " px has too many pixels: " +
-                     over_limit(Limit::kImagePixels));
+    throw InputError(page_prefix(layout) + "a page of " + size_text(width, height) +
+                     " px has too many pixels: " + over_limit(Limit::kImagePixels));
   const int margin = layout.page.margin;
   const double gutter = layout.page.gutter;
   const int title_height = layout.title.text.empty() ? 0 : layout.title.height;
@@ -285,8 +290,7 @@ PagePlacement place_page(const PageTemplate& layout, int width, int height) {
     p.caption_text = s.caption.value_or(layout.caption.text);
     const int band = p.caption_text.empty() ? 0 : layout.caption.height;
     p.image = PixelRect{left, top, right - left, bottom - top - (below ? band : 0)};
-    if (band > 0)
-      p.caption = PixelRect{left, below ? p.image.y + p.image.height : bottom - band, right - left, band};
+    if (band > 0) p.caption = PixelRect{left, below ? p.image.y + p.image.height : bottom - band, right - left, band};
 
     // An inside caption must fit in its image; a band below is part of the rect.
     const int min_image_h = below ? kMinPanelImage : std::max(kMinPanelImage, band);
@@ -306,18 +310,20 @@ PagePlacement place_page(const PageTemplate& layout, int width, int height) {
       const double s = std::ceil(std::min(need, 1e8) + 1e-6) + fixed;
       return std::max({current, kMinPageSide, static_cast<int>(s)});
     };
-    const int need_width = side(need_w, 2.0 * margin, width), need_height = side(need_h, 2.0 * margin + title_height, height);
+    const int need_width = side(need_w, 2.0 * margin, width),
+              need_height = side(need_h, 2.0 * margin + title_height, height);
     std::string why;
     if (area_w <= 0.0 || area_h <= 0.0) {
       why = "the margins" + std::string(title_height > 0 ? " and the title" : "") + " leave no room for the panels";
     } else {
       const PanelPlace& p = out.panels[static_cast<size_t>(worst)];
       why = "panel " + std::to_string(worst + 1) + "'s image would be " +
-            size_text(std::max(0, p.image.width), std::max(0, p.image.height)) +
-            " px, at least " + size_text(kMinPanelImage, worst_min_h) + " needed";
+            size_text(std::max(0, p.image.width), std::max(0, p.image.height)) + " px, at least " +
+            size_text(kMinPanelImage, worst_min_h) + " needed";
     }
-    throw InputError(page_prefix(layout) + "a page of " + size_text(width, height) + " px is too small for the layout (" + why +
-                     "); it needs about " + size_text(need_width, need_height) + " px");
+    throw InputError(page_prefix(layout) + "a page of " + size_text(width, height) +
+                     " px is too small for the layout (" + why + "); it needs about " +
+                     size_text(need_width, need_height) + " px");
   }
   return out;
 }
@@ -371,7 +377,8 @@ std::string scan(const std::string& text, Literal literal, Placeholder placehold
 }  // namespace
 
 std::string placeholder_problem(const std::string& text) {
-  return scan(text, [](const std::string&) {}, [](const std::string&) {});
+  return scan(
+      text, [](const std::string&) {}, [](const std::string&) {});
 }
 
 std::map<std::string, std::string> placeholder_values(const PanelFacts& f) {

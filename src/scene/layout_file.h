@@ -35,11 +35,10 @@
 // Placement (place_page): the page may be placed at another size than the template's; margins,
 // gutters, bands, fonts and borders stay in pixels and only the panel rects scale, with the
 // panel area (the renderer first scales those by the size ratio, scaled_template, so a page
-// drawn smaller or larger keeps its look). Each rect spans its fractions of the panel area widened by one gutter, less one
-// gutter: the outermost panels touch the margins exactly, neighbours are exactly one gutter
-// apart (the gutter is only ever between panels), and equal fractions give equal panels, a
-// middle one as wide as an outer one. Edges are computed in double and each edge is rounded,
-// not each width, so the gutters stay exact whatever the page size.
+// drawn smaller or larger keeps its look). Each rect spans its fractions of the panel area widened by one gutter, less
+// one gutter: the outermost panels touch the margins exactly, neighbours are exactly one gutter apart (the gutter is
+// only ever between panels), and equal fractions give equal panels, a middle one as wide as an outer one. Edges are
+// computed in double and each edge is rounded, not each width, so the gutters stay exact whatever the page size.
 //
 // Errors: InputError naming the file and the JSON Pointer of the field (json_reader.h); a page
 // too small for the layout (a panel's image under 8 px either way, or lower than its inside
@@ -57,7 +56,7 @@ namespace synopsis {
 
 // A page's sides are at least kMinPageSide and at most limits.h kImageSide pixels, its area at most
 // kImagePixels; a layout has at most kPanels panels.
-constexpr int kMinPageSide = 16;  // pixels
+constexpr int kMinPageSide = 16;   // pixels
 constexpr int kMinPanelImage = 8;  // pixels, either direction
 
 // Page pixels: x from the left edge, y down from the top; illustrate's PageRect, one for one.
@@ -76,7 +75,7 @@ struct LayoutPage {
 };
 
 struct LayoutTitle {
-  std::string text;  // "" = no title (and no band)
+  std::string text;    // "" = no title (and no band)
   double size = 32.0;  // font size, pixels
   bool bold = true;
   TextAlign align = TextAlign::kCentre;
@@ -84,7 +83,7 @@ struct LayoutTitle {
 };
 
 struct LayoutBorder {
-  double width = 2.0;  // pixels; 0 = none
+  double width = 2.0;                                                 // pixels; 0 = none
   Eigen::Vector3f colour = Eigen::Vector3f::Constant(0x1e / 255.0f);  // sRGB
 };
 
@@ -132,15 +131,15 @@ std::string find_layout(const std::string& name_or_path, const std::string& layo
 // ---- Placement on a page of given pixels ------------------------------------------------------
 
 struct PanelPlace {
-  PixelRect image;     // where the panel's picture goes
-  PixelRect caption;   // below: the band under the image; inside: the image's bottom strip;
-                       // 0 x 0 when the panel has no caption
+  PixelRect image;           // where the panel's picture goes
+  PixelRect caption;         // below: the band under the image; inside: the image's bottom strip;
+                             // 0 x 0 when the panel has no caption
   std::string caption_text;  // the panel's caption, placeholders not yet expanded
 };
 
 struct PagePlacement {
   int width = 0, height = 0;
-  PixelRect title;  // the title band; 0 x 0 when there is no title
+  PixelRect title;                 // the title band; 0 x 0 when there is no title
   std::vector<PanelPlace> panels;  // one per template panel, in its order
 };
 
@@ -159,11 +158,11 @@ std::string placeholder_problem(const std::string& text);
 
 // What one panel shows, for its placeholders.
 struct PanelFacts {
-  std::string clip;  // the clip's path
-  int frame = 0;     // file frame
-  double time = 0.0; // seconds
+  std::string clip;   // the clip's path
+  int frame = 0;      // file frame
+  double time = 0.0;  // seconds
   int rank = 0;
-  int panel = 0;     // 1-based
+  int panel = 0;  // 1-based
   int panels = 0;
   std::string style;
 };

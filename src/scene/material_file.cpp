@@ -4,9 +4,9 @@
 #include <cmath>
 #include <set>
 
-#include "util/text_scanner.h"
 #include "util/error.h"
 #include "util/srgb.h"
+#include "util/text_scanner.h"
 
 namespace synopsis {
 
@@ -68,12 +68,15 @@ void ranks(TextScanner& in, MaterialBlock* block) {
   const std::string s(t.text);
   const size_t dash = s.find('-');
   const auto whole = [&](const std::string& part) {
-    if (part.empty() || part.size() > 6 || !std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; }))
+    if (part.empty() || part.size() > 6 ||
+        !std::all_of(part.begin(), part.end(), [](char c) { return c >= '0' && c <= '9'; }))
       in.fail(t, "expected a rank range (N, N-M or N-) with ranks >= 1, found '" + s + "'");
     return std::stoi(part);
   };
   block->first_rank = whole(s.substr(0, dash));
-  block->last_rank = dash == std::string::npos ? block->first_rank : dash + 1 == s.size() ? 0 : whole(s.substr(dash + 1));
+  block->last_rank = dash == std::string::npos ? block->first_rank
+                     : dash + 1 == s.size()    ? 0
+                                               : whole(s.substr(dash + 1));
   if (block->first_rank < 1 || (block->last_rank != 0 && block->last_rank < block->first_rank))
     in.fail(t, "expected a rank range (N, N-M or N-) with ranks >= 1, found '" + s + "'");
 }
@@ -91,7 +94,8 @@ MaterialLibrary parse_material_file(const std::string& file, const std::string& 
     }
     if (t.text == "material") {
       const Token name = in.expect_word("a material name");
-      if (!names.insert(std::string(name.text)).second) in.fail(name, "material '" + std::string(name.text) + "' is defined twice");
+      if (!names.insert(std::string(name.text)).second)
+        in.fail(name, "material '" + std::string(name.text) + "' is defined twice");
       MaterialBlock block;
       block.look.material = std::string(name.text);
       block.line = t.line;
@@ -105,36 +109,45 @@ MaterialLibrary parse_material_file(const std::string& file, const std::string& 
     else if (t.text == "colour" || t.text == "color") b.look.colour = colour(in);
     else if (t.text == "roughness") b.look.roughness = static_cast<float>(number_in(in, "a roughness", 0.0, 1.0));
     else if (t.text == "rim") b.look.rim = static_cast<float>(number_in(in, "a rim strength", 0.0, 1.0));
-    else if (t.text == "outline") b.look.outline = static_cast<float>(number_in(in, "an outline width in pixels", 0.0, 20.0));
+    else if (t.text == "outline")
+      b.look.outline = static_cast<float>(number_in(in, "an outline width in pixels", 0.0, 20.0));
     else if (t.text == "opacity") b.look.opacity = static_cast<float>(number_in(in, "an opacity", 0.0, 1.0));
     else if (t.text == "fade") b.fade = static_cast<float>(number_in(in, "a fade factor", 0.0, 1.0));
-    else if (t.text == "desaturation") b.look.desaturation = static_cast<float>(number_in(in, "a desaturation", 0.0, 1.0));
+    else if (t.text == "desaturation")
+      b.look.desaturation = static_cast<float>(number_in(in, "a desaturation", 0.0, 1.0));
     else
-      in.fail(t, "expected one of material, ranks, colour, roughness, rim, outline, opacity, fade, desaturation; found '" +
-                     std::string(t.text) + "'");
+      in.fail(t,
+              "expected one of material, ranks, colour, roughness, rim, outline, opacity, fade, desaturation; found '" +
+                  std::string(t.text) + "'");
     const Token extra = in.peek();
-    if (!in.at_line_start() && extra.text.front() != '#') in.fail(extra, "expected the end of the line, found '" + std::string(extra.text) + "'");
+    if (!in.at_line_start() && extra.text.front() != '#')
+      in.fail(extra, "expected the end of the line, found '" + std::string(extra.text) + "'");
   }
   if (blocks.empty()) throw InputError(file, 0, 0, "expected at least one 'material NAME' block");
   for (const MaterialBlock& b : blocks)
     if (b.first_rank < 0) throw InputError(file, b.line, 0, "material '" + b.look.material + "' has no 'ranks' line");
-  std::stable_sort(blocks.begin(), blocks.end(), [](const MaterialBlock& a, const MaterialBlock& b) { return a.first_rank < b.first_rank; });
+  std::stable_sort(blocks.begin(), blocks.end(),
+                   [](const MaterialBlock& a, const MaterialBlock& b) { return a.first_rank < b.first_rank; });
   int next = 1;
   for (size_t i = 0; i < blocks.size(); ++i) {
     const MaterialBlock& b = blocks[i];
     if (b.first_rank != next)
-      throw InputError(file, b.line, 0, "material '" + b.look.material + "' starts at rank " + std::to_string(b.first_rank) +
-                                            (b.first_rank < next ? ", which an earlier block already covers" : "") +
-                                            "; expected rank " + std::to_string(next));
+      throw InputError(file, b.line, 0,
+                       "material '" + b.look.material + "' starts at rank " + std::to_string(b.first_rank) +
+                           (b.first_rank < next ? ", which an earlier block already covers" : "") + "; expected rank " +
+                           std::to_string(next));
     if (b.last_rank == 0 && i + 1 < blocks.size())
-      throw InputError(file, blocks[i + 1].line, 0, "material '" + blocks[i + 1].look.material + "': ranks already covered by '" +
-                                                       b.look.material + "' (" + std::to_string(b.first_rank) + "-)");
+      throw InputError(file, blocks[i + 1].line, 0,
+                       "material '" + blocks[i + 1].look.material + "': ranks already covered by '" + b.look.material +
+                           "' (" + std::to_string(b.first_rank) + "-)");
     next = b.last_rank + 1;
   }
   return MaterialLibrary(std::move(blocks));
 }
 
-MaterialLibrary read_material_file(const std::string& path) { return parse_material_file(path, read_text_file(path, Limit::kSettingsBytes)); }
+MaterialLibrary read_material_file(const std::string& path) {
+  return parse_material_file(path, read_text_file(path, Limit::kSettingsBytes));
+}
 
 const MaterialLibrary& default_materials() {
   static const MaterialLibrary library = parse_material_file("materials/default.txt (built in)",

@@ -22,7 +22,7 @@ namespace synopsis {
 
 // What one rank looks like.
 struct RankLook {
-  std::string material;                               // the block's name
+  std::string material;                                      // the block's name
   Eigen::Vector3f colour = Eigen::Vector3f::Constant(0.5f);  // linear RGB
   float roughness = 0.5f;
   float rim = 0.3f;
@@ -32,11 +32,11 @@ struct RankLook {
 };
 
 struct MaterialBlock {
-  RankLook look;      // opacity = the block's first rank's
+  RankLook look;  // opacity = the block's first rank's
   int first_rank = 1;
   int last_rank = 0;  // 0 = open-ended
   float fade = 1.0f;
-  long line = 0;      // where the block starts, for messages
+  long line = 0;  // where the block starts, for messages
 };
 
 class MaterialLibrary {
@@ -55,6 +55,5 @@ MaterialLibrary parse_material_file(const std::string& file, const std::string& 
 
 // The built-in look, equal to materials/default.txt.
 const MaterialLibrary& default_materials();
-
 
 }  // namespace synopsis

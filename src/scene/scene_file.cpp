@@ -4,10 +4,10 @@
 #include <cmath>
 #include <filesystem>
 
-#include "util/text_scanner.h"
-#include "util/json_reader.h"
 #include "util/error.h"
+#include "util/json_reader.h"
 #include "util/limits.h"
+#include "util/text_scanner.h"
 
 namespace synopsis {
 
@@ -44,7 +44,8 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
 
   const JsonObject sel = root.object("selection");
   if (sel.has("poses")) s.selection.poses = sel.integer("poses", 0, 1, 64);
-  s.selection.method = sel.choice("method", s.selection.method, {"rmds", "mds", "classical", "pca", "raw", "uniform", "simplify", "kmedoids"});
+  s.selection.method = sel.choice("method", s.selection.method,
+                                  {"rmds", "mds", "classical", "pca", "raw", "uniform", "simplify", "kmedoids"});
   s.selection.dims = sel.integer("dims", 0, 0, 50);
   s.selection.priors = sel.integers("priors", 0, 1 << 30);
   s.selection.delta = sel.number("delta", 0.0, 0.0, 60.0);
@@ -74,7 +75,8 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   s.camera.target = cam.vector3("target");
   if (s.camera.eye.has_value() != s.camera.target.has_value())
     cam.fail(s.camera.eye ? "target" : "eye", "both \"eye\" and \"target\" for a fixed camera, or neither");
-  if (s.camera.eye && (*s.camera.eye - *s.camera.target).norm() == 0.0) cam.fail("target", "a point other than \"eye\"");
+  if (s.camera.eye && (*s.camera.eye - *s.camera.target).norm() == 0.0)
+    cam.fail("target", "a point other than \"eye\"");
   if (auto up = cam.vector3("up")) {
     if (up->norm() == 0.0) cam.fail("up", "a non-zero direction");
     s.camera.up = up->normalized();
@@ -86,9 +88,12 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   if (s.camera.orthographic && cam.has("fov")) cam.fail("fov", "no field of view for an orthographic camera");
   for (const char* key : {"elevation", "margin"})
     if (s.camera.eye && cam.has(key))
-      cam.fail(key, "no \"" + std::string(key) + "\" with a fixed camera (\"eye\" and \"target\"); it is for the automatic one");
+      cam.fail(key, "no \"" + std::string(key) +
+                        "\" with a fixed camera (\"eye\" and \"target\"); it is for the automatic one");
   if (s.camera.view_height && !(s.camera.orthographic && s.camera.eye))
-    cam.fail("view_height", "no \"view_height\" here: only a fixed orthographic camera uses it (the automatic camera frames the poses)");
+    cam.fail(
+        "view_height",
+        "no \"view_height\" here: only a fixed orthographic camera uses it (the automatic camera frames the poses)");
   cam.reject_unknown_keys();
 
   const JsonObject lights = root.object("lights");
@@ -100,7 +105,8 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   const JsonObject floor = root.object("floor");
   s.floor.enabled = floor.boolean("enabled", true);
   s.floor.colour = floor.colour("colour");
-  if (s.floor.colour && !s.floor.enabled) floor.fail("colour", "no colour for a floor that is not drawn (\"enabled\": false)");
+  if (s.floor.colour && !s.floor.enabled)
+    floor.fail("colour", "no colour for a floor that is not drawn (\"enabled\": false)");
   floor.reject_unknown_keys();
   s.background = root.colour("background");
 
@@ -126,7 +132,8 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
       style.fail(key, "no \"" + std::string(key) + "\" for the " + name + " style; it is for " + styles_using(which));
     return style.has(key);
   };
-  if (setting("opaque_overlap", StyleSetting::kOpaqueOverlap)) s.opaque_overlap = style.number("opaque_overlap", 0, 0.0, 1.0);
+  if (setting("opaque_overlap", StyleSetting::kOpaqueOverlap))
+    s.opaque_overlap = style.number("opaque_overlap", 0, 0.0, 1.0);
   if (setting("hide_limit", StyleSetting::kHideLimit)) s.hide_limit = style.number("hide_limit", 0, 0.0, 1.0);
   if (setting("extra_poses", StyleSetting::kExtraPoses)) s.extra_poses = style.integer("extra_poses", 0, 0, 32);
   s.materials = relative_to(file, style.string("materials", ""));
@@ -186,6 +193,8 @@ std::pair<int, int> keep_proportions(int width, int height, std::pair<int, int> 
   return {width, height};
 }
 
-SceneSpec read_scene_file(const std::string& path) { return parse_scene(path, read_text_file(path, Limit::kSettingsBytes)); }
+SceneSpec read_scene_file(const std::string& path) {
+  return parse_scene(path, read_text_file(path, Limit::kSettingsBytes));
+}
 
 }  // namespace synopsis

@@ -119,7 +119,7 @@ struct PropSpec {
   std::string obj;
   Eigen::Vector3d translate = Eigen::Vector3d::Zero();
   double scale = 1.0;
-  double rotate = 0.0;  // degrees about up
+  double rotate = 0.0;                                                  // degrees about up
   Eigen::Vector3f colour{0xb0 / 255.0f, 0xaa / 255.0f, 0xa0 / 255.0f};  // sRGB
 };
 

@@ -44,7 +44,8 @@ bool style_uses(Style style, StyleSetting setting) {
   switch (setting) {
     case StyleSetting::kExtraPoses: return style == Style::kStrobe || style == Style::kSegments;
     case StyleSetting::kOpaqueOverlap:
-    case StyleSetting::kHideLimit: return style == Style::kStrobe || style == Style::kThumbnail || style == Style::kSegments;
+    case StyleSetting::kHideLimit:
+      return style == Style::kStrobe || style == Style::kThumbnail || style == Style::kSegments;
     case StyleSetting::kRows: return style == Style::kRows;
     case StyleSetting::kLayout: return style == Style::kPanels;
     case StyleSetting::kMaxSegments: return style == Style::kSegments;
@@ -57,7 +58,8 @@ std::string styles_using(StyleSetting setting) {
   for (const Style s : kStyles)
     if (style_uses(s, setting)) names.push_back(style_name(s));
   std::string out;
-  for (size_t i = 0; i < names.size(); ++i) out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + std::string(names[i]);
+  for (size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " or " : ", ") + std::string(names[i]);
   return out;
 }
 

@@ -25,9 +25,9 @@ enum class StyleSetting {
   kExtraPoses,     // strobe, segments: candidates beyond the K poses
   kOpaqueOverlap,  // strobe, thumbnail, segments: the silhouette composition's rules
   kHideLimit,
-  kRows,           // rows
-  kLayout,         // panels
-  kMaxSegments,    // segments
+  kRows,         // rows
+  kLayout,       // panels
+  kMaxSegments,  // segments
 };
 
 bool style_uses(Style style, StyleSetting setting);

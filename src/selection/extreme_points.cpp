@@ -46,7 +46,8 @@ void check_options(const SelectionOptions& o, int n) {
     if (p < 0 || p >= n)
       throw InputError("pose selection: prior frame " + std::to_string(p) + " is outside the curve's frames 0.." +
                        std::to_string(n - 1));
-    if (seen[static_cast<size_t>(p)]) throw InputError("pose selection: prior frame " + std::to_string(p) + " is given twice");
+    if (seen[static_cast<size_t>(p)])
+      throw InputError("pose selection: prior frame " + std::to_string(p) + " is given twice");
     seen[static_cast<size_t>(p)] = true;
   }
   if (!o.segment_weights.empty()) {
@@ -112,7 +113,8 @@ class Picker {
 
 double automatic_gamma(double delta, double frame_time) {
   selection_detail::check_frame_time(frame_time);
-  if (!std::isfinite(delta) || delta < 0.0) throw InputError("pose selection: automatic gamma needs a finite delta >= 0");
+  if (!std::isfinite(delta) || delta < 0.0)
+    throw InputError("pose selection: automatic gamma needs a finite delta >= 0");
   return std::max(delta, kGammaFloorSeconds / frame_time);
 }
 
@@ -123,8 +125,7 @@ Ranking select_key_poses(const Eigen::MatrixXd& curve, const SelectionOptions& o
 
   Ranking ranking;
   ranking.delta = options.delta > 0.0 ? options.delta : automatic_delta(curve, options.frame_time);
-  ranking.gamma =
-      options.gamma > 0.0 ? options.gamma : automatic_gamma(ranking.delta, options.frame_time);
+  ranking.gamma = options.gamma > 0.0 ? options.gamma : automatic_gamma(ranking.delta, options.frame_time);
   const Eigen::MatrixXd e = selection_detail::SmoothCurve(curve, ranking.delta).residual();
   ranking.smooth_curve = curve - e;
   ranking.initial_r.resize(static_cast<size_t>(n));

@@ -179,12 +179,12 @@ Ranking select_kmedoids(const Eigen::MatrixXd& curve, int k, std::uint64_t seed)
   for (int label : best.label) ++size[label];
   std::vector<int> order(static_cast<size_t>(k));
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return size[a] != size[b] ? size[a] > size[b] : best.medoids[a] < best.medoids[b];
-  });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return size[a] != size[b] ? size[a] > size[b] : best.medoids[a] < best.medoids[b]; });
   Ranking ranking;
   for (int m : order)
-    ranking.poses.push_back({static_cast<int>(ranking.poses.size()) + 1, best.medoids[m], static_cast<double>(size[m])});
+    ranking.poses.push_back(
+        {static_cast<int>(ranking.poses.size()) + 1, best.medoids[m], static_cast<double>(size[m])});
   return ranking;
 }
 

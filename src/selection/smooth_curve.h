@@ -38,9 +38,9 @@ class SmoothCurve {
 
  private:
   const Eigen::MatrixXd& curve_;
-  int reach_ = 0;            // frames either side: floor(3 delta), at most N - 1 (one reflection)
-  Eigen::ArrayXd kernel_;    // exp(-(k / delta)^2) for k = -reach..reach
-  double total_ = 0.0;       // its sum
+  int reach_ = 0;             // frames either side: floor(3 delta), at most N - 1 (one reflection)
+  Eigen::ArrayXd kernel_;     // exp(-(k / delta)^2) for k = -reach..reach
+  double total_ = 0.0;        // its sum
   Eigen::MatrixXd extended_;  // the curve with reach reflected frames before and after
 };
 

@@ -67,18 +67,17 @@ template <typename A, typename B>
 }
 }  // namespace synopsis::detail
 
-#define SYNOPSIS_CHECK(cond) \
-  do {                       \
+#define SYNOPSIS_CHECK(cond)                                                  \
+  do {                                                                        \
     if (!(cond)) ::synopsis::detail::check_failed(__FILE__, __LINE__, #cond); \
   } while (0)
 
-#define SYNOPSIS_CHECK_EQ(a, b)                                                          \
-  do {                                                                                   \
-    const auto& synopsis_check_a_ = (a);                                                 \
-    const auto& synopsis_check_b_ = (b);                                                 \
-    if (!(synopsis_check_a_ == synopsis_check_b_))                                       \
-      ::synopsis::detail::check_eq_failed(__FILE__, __LINE__, #a, #b, synopsis_check_a_, \
-                                          synopsis_check_b_);                            \
+#define SYNOPSIS_CHECK_EQ(a, b)                                                                              \
+  do {                                                                                                       \
+    const auto& synopsis_check_a_ = (a);                                                                     \
+    const auto& synopsis_check_b_ = (b);                                                                     \
+    if (!(synopsis_check_a_ == synopsis_check_b_))                                                           \
+      ::synopsis::detail::check_eq_failed(__FILE__, __LINE__, #a, #b, synopsis_check_a_, synopsis_check_b_); \
   } while (0)
 
 #ifdef NDEBUG

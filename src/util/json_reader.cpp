@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdint>
 
-#include "util/text_scanner.h"
 #include "util/error.h"
+#include "util/text_scanner.h"
 
 namespace synopsis {
 
@@ -73,7 +73,8 @@ JsonReader::JsonReader(const std::string& file, const std::string& text) : file_
     const auto [line, column] = at == std::string::npos ? std::pair<long, long>{0, 0} : place(text, at);
     const size_t bracket = what.find("] ");
     throw InputError(file, line, column,
-                     "not valid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)) + " (a number no double holds)");
+                     "not valid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)) +
+                         " (a number no double holds)");
   }
   if (!doc_.is_object()) throw InputError(file, 0, 0, "expected a JSON object { ... } at the top");
 }
@@ -135,7 +136,8 @@ std::string JsonObject::text(const std::string& key, const std::string& fallback
   return v->get<std::string>();
 }
 
-std::string JsonObject::choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices) const {
+std::string JsonObject::choice(const std::string& key, const std::string& fallback,
+                               const std::vector<std::string>& choices) const {
   const std::string s = string(key, fallback);
   for (const std::string& c : choices)
     if (s == c) return s;
@@ -192,8 +194,10 @@ std::optional<Eigen::Vector3f> JsonObject::colour(const std::string& key) const 
   Eigen::Vector3f out;
   if (v->is_string()) {
     const std::string s = v->get<std::string>();
-    if (s.size() != 7 || s[0] != '#' || s.find_first_not_of("0123456789abcdefABCDEF", 1) != std::string::npos) fail(key, what);
-    for (int c = 0; c < 3; ++c) out[c] = static_cast<float>(std::stoi(s.substr(1 + 2 * static_cast<size_t>(c), 2), nullptr, 16)) / 255.0f;
+    if (s.size() != 7 || s[0] != '#' || s.find_first_not_of("0123456789abcdefABCDEF", 1) != std::string::npos)
+      fail(key, what);
+    for (int c = 0; c < 3; ++c)
+      out[c] = static_cast<float>(std::stoi(s.substr(1 + 2 * static_cast<size_t>(c), 2), nullptr, 16)) / 255.0f;
     return out;
   }
   if (!v->is_array() || v->size() != 3) fail(key, what);
@@ -224,7 +228,8 @@ std::map<std::string, std::string> JsonObject::string_map(const std::string& key
   std::map<std::string, std::string> out;
   for (auto it = v->begin(); it != v->end(); ++it) {
     if (!it->is_string() || it->get<std::string>().empty())
-      throw InputError(reader_->file() + ": " + pointer(key) + "/" + pointer_token(it.key()) + ": expected a non-empty string");
+      throw InputError(reader_->file() + ": " + pointer(key) + "/" + pointer_token(it.key()) +
+                       ": expected a non-empty string");
     out[it.key()] = it->get<std::string>();
   }
   return out;
@@ -255,7 +260,8 @@ std::vector<JsonObject> JsonObject::objects(const std::string& key) const {
   std::vector<JsonObject> out;
   for (size_t i = 0; i < v->size(); ++i) {
     if (!(*v)[i].is_object())
-      throw InputError(reader_->file() + ": " + pointer(key) + "/" + std::to_string(i) + ": expected an object { ... }");
+      throw InputError(reader_->file() + ": " + pointer(key) + "/" + std::to_string(i) +
+                       ": expected an object { ... }");
     out.emplace_back(reader_, &(*v)[i], pointer(key) + "/" + std::to_string(i));
   }
   return out;

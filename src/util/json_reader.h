@@ -11,8 +11,8 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <nlohmann/json.hpp>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <string>
@@ -35,7 +35,8 @@ class JsonObject {
   // Like string(), but "" is a value too (e.g. a caption text, where "" means none).
   std::string text(const std::string& key, const std::string& fallback) const;
   // One of `choices`.
-  std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices) const;
+  std::string choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& choices) const;
   std::optional<Eigen::Vector3d> vector3(const std::string& key) const;
   std::vector<int> integers(const std::string& key, int low, int high) const;
   std::vector<double> numbers(const std::string& key, double low, double high) const;

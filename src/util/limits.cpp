@@ -41,7 +41,8 @@ std::int64_t read_limit(const LimitInfo& l) {
   std::int64_t value = 0;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   if (ec != std::errc() || end != s.data() + s.size() || value < 1)
-    throw InputError(std::string(l.variable) + ": expected a whole number >= 1, found '" + std::string(s.substr(0, 40)) + "'");
+    throw InputError(std::string(l.variable) + ": expected a whole number >= 1, found '" +
+                     std::string(s.substr(0, 40)) + "'");
   return value;
 }
 

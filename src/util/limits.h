@@ -29,7 +29,19 @@
 
 namespace synopsis {
 
-enum class Limit { kFileBytes, kSettingsBytes, kJoints, kDepth, kJointPoses, kTriangles, kImageSide, kImagePixels, kSpp, kSamples, kPanels };
+enum class Limit {
+  kFileBytes,
+  kSettingsBytes,
+  kJoints,
+  kDepth,
+  kJointPoses,
+  kTriangles,
+  kImageSide,
+  kImagePixels,
+  kSpp,
+  kSamples,
+  kPanels
+};
 
 // The limit in force: the default, or the environment's value. Throws InputError for a malformed
 // environment value.

@@ -31,7 +31,8 @@ std::string read_text_file(const std::string& path, std::int64_t max_bytes, cons
   size_t odd = 0;
   for (size_t i = 0; i < text.size(); ++i) {
     const auto c = static_cast<unsigned char>(text[i]);
-    if (c == 0) throw InputError(path, 0, 0, "binary data (a NUL byte at offset " + std::to_string(i) + "), expected text");
+    if (c == 0)
+      throw InputError(path, 0, 0, "binary data (a NUL byte at offset " + std::to_string(i) + "), expected text");
     if (c < 32 && c != '\t' && c != '\n' && c != '\r' && c != '\f' && c != '\v') ++odd;
   }
   if (odd * 20 > text.size()) throw InputError(path, 0, 0, "binary data, expected text");

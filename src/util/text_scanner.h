@@ -43,9 +43,9 @@ class TextScanner {
   bool at_line_start();
 
   // Typed reads: each throws InputError "file:line:col: expected <what>, found '<token>'".
-  Token expect(std::string_view keyword);      // case-sensitive keyword
-  Token expect_word(std::string_view what);    // any token
-  double expect_number(std::string_view what); // finite double (no NaN/Inf)
+  Token expect(std::string_view keyword);       // case-sensitive keyword
+  Token expect_word(std::string_view what);     // any token
+  double expect_number(std::string_view what);  // finite double (no NaN/Inf)
   long expect_integer(std::string_view what, long min, long max);
 
   [[noreturn]] void fail(const Token& where, const std::string& message) const;

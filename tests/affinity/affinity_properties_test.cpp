@@ -1,9 +1,8 @@
 // Properties on random aspects shaped like real ones: metric axioms, sign invariance, the two
 // evaluators agreeing, and bitwise determinism across thread counts.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstring>
+#include <gtest/gtest.h>
 #include <random>
 
 #include "affinity/affinity.h"

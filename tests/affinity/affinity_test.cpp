@@ -1,9 +1,8 @@
 // Known answers worked out by hand, and input validation.
 #include "affinity/affinity.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 
 #include "util/error.h"

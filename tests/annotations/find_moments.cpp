@@ -61,8 +61,8 @@ Track track(const Clip& clip) {
   t.positions = synopsis::joint_positions(clip.skeleton, clip.motion);
   std::vector<double> lows;
   for (int f = t.first; f < t.frames; ++f)
-    lows.push_back(std::min({t.at(f, "LeftFoot").y(), t.at(f, "LeftToeBase").y(), t.at(f, "RightFoot").y(),
-                             t.at(f, "RightToeBase").y()}));
+    lows.push_back(std::min(
+        {t.at(f, "LeftFoot").y(), t.at(f, "LeftToeBase").y(), t.at(f, "RightFoot").y(), t.at(f, "RightToeBase").y()}));
   std::sort(lows.begin(), lows.end());
   t.floor = lows[lows.size() / 50];
   return t;
@@ -95,7 +95,8 @@ nlohmann::json jumps(const Track& t) {
     if (end - f + 1 >= min_flight && f - 1 >= t.first && end + 1 < t.frames) {
       const int takeoff = f - 1, touchdown = end + 1;
       const auto low_hips = [&](int g) { return -t.y(g, "Hips"); };
-      out.push_back(moment(t, argbest(std::max(t.first, takeoff - t.window(0.6)), takeoff, low_hips), "crouch before take-off"));
+      out.push_back(
+          moment(t, argbest(std::max(t.first, takeoff - t.window(0.6)), takeoff, low_hips), "crouch before take-off"));
       out.push_back(moment(t, takeoff, "take-off (last foot contact)"));
       out.push_back(moment(t, argbest(f, end, [&](int g) { return t.y(g, "Hips"); }), "apex of flight"));
       out.push_back(moment(t, touchdown, "touchdown (first foot contact)"));
@@ -160,7 +161,8 @@ nlohmann::json turns(const Track& t) {
     const bool flips = (along[f - 1] > 0) != (along[f] > 0);
     const double before = mean(f - w, f), after = mean(f, f + w);
     if (flips && std::abs(before) > 3.0 && std::abs(after) > 3.0 && (before > 0) != (after > 0))
-      out.push_back(moment(t, f, before > 0 ? "turn from walking forwards to backwards" : "turn from walking backwards to forwards"));
+      out.push_back(moment(
+          t, f, before > 0 ? "turn from walking forwards to backwards" : "turn from walking backwards to forwards"));
   }
   return out;
 }
@@ -198,18 +200,19 @@ int main() {
   };
   nlohmann::json doc;
   doc["tolerance"] = 0.1;
-  doc["how"] = "derived by tests/annotations/find_moments.cpp (rules in its header), checked by eye on stick-figure sheets";
+  doc["how"] =
+      "derived by tests/annotations/find_moments.cpp (rules in its header), checked by eye on stick-figure sheets";
   for (const Entry& e : entries) {
     const Clip clip = synopsis::load_clip(mocap + e.file);
     const Track t = track(clip);
     const std::string kind = e.kind;
-    const nlohmann::json moments = kind == "jump" ? jumps(t) : kind == "cartwheel" ? cartwheels(t)
-                                 : kind == "walk" ? strides(t) : turns(t);
+    const nlohmann::json moments = kind == "jump"        ? jumps(t)
+                                   : kind == "cartwheel" ? cartwheels(t)
+                                   : kind == "walk"      ? strides(t)
+                                                         : turns(t);
     const nlohmann::json merged = merge_close(moments, 0.1);
-    doc["clips"].push_back({{"clip", std::string("../data/mocap/") + e.file},
-                            {"split", e.split},
-                            {"rule", kind},
-                            {"moments", merged}});
+    doc["clips"].push_back(
+        {{"clip", std::string("../data/mocap/") + e.file}, {"split", e.split}, {"rule", kind}, {"moments", merged}});
   }
   std::cout << doc.dump(1) << "\n";
 }

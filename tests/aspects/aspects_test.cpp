@@ -1,8 +1,7 @@
 #include "aspects/aspects.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 #include "util/error.h"
 

@@ -1,8 +1,7 @@
 #include "aspects/joint_weights.h"
 
-#include <gtest/gtest.h>
-
 #include <fstream>
+#include <gtest/gtest.h>
 
 #include "test_paths.h"
 #include "util/error.h"

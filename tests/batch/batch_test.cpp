@@ -2,10 +2,9 @@
 // what happened, resuming from the pictures, and a stop that still leaves manifest and sheet.
 #include "batch/batch.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "test_paths.h"

@@ -1,9 +1,8 @@
 #include "batch/library.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <set>
 
 #include "test_paths.h"

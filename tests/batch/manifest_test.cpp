@@ -1,7 +1,6 @@
 #include "batch/manifest.h"
 
 #include <gtest/gtest.h>
-
 #include <nlohmann/json.hpp>
 
 #include "test_paths.h"

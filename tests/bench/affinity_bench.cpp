@@ -4,7 +4,6 @@
 //              columns, angles 17 quaternion blocks, angular speeds 18 single columns
 //   real:      cmu_01_01 (2,752 frames at 120 fps) analysed at 87.2 fps = 2,000 frames
 #include <benchmark/benchmark.h>
-
 #include <random>
 
 #include "affinity/affinity.h"
@@ -40,7 +39,8 @@ const Aspects& synthetic_aspects() {
   static const Aspects aspects = [] {
     Aspects s;
     s.frames.resize(kFrames);
-    s.aspects = {random_aspect(AspectKind::kPositions, 31, 3, false, 1), random_aspect(AspectKind::kAngles, 17, 4, true, 2),
+    s.aspects = {random_aspect(AspectKind::kPositions, 31, 3, false, 1),
+                 random_aspect(AspectKind::kAngles, 17, 4, true, 2),
                  random_aspect(AspectKind::kVelocities, 31, 3, false, 3),
                  random_aspect(AspectKind::kAngularSpeeds, 18, 1, false, 4)};
     return s;
@@ -82,7 +82,8 @@ void BM_AspectsAndAffinityReal(benchmark::State& state) {
   set_thread_count(static_cast<int>(state.range(0)));
   const Clip& clip = real_clip();
   const AspectOptions options = two_thousand_frames(clip);
-  for (auto _ : state) benchmark::DoNotOptimize(affinity_matrices(compute_aspects(clip.skeleton, clip.motion, options)));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(affinity_matrices(compute_aspects(clip.skeleton, clip.motion, options)));
   set_thread_count(0);
 }
 BENCHMARK(BM_AspectsAndAffinityReal)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();

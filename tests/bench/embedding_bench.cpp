@@ -12,7 +12,6 @@
 // Peak memory: run one benchmark under /usr/bin/time -v, e.g.
 //   /usr/bin/time -v embedding_bench --benchmark_filter=BM_Scalable20000/2
 #include <benchmark/benchmark.h>
-
 #include <string>
 #include <vector>
 
@@ -88,11 +87,15 @@ BENCHMARK(BM_ExactRmds)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond)->U
 const Aspects& twenty_thousand_frames() {
   static const Aspects aspects = [] {
     constexpr int kTotal = 20000;
-    const std::vector<std::string> files = {
-        "cmu_01_03_playground_climb_hang_swing.bvh", "cmu_01_01_playground_forward_jumps.bvh",
-        "cmu_09_12_navigate_walk_forward_backward_sideways.bvh", "cmu_55_01_dance_whirl.bvh",
-        "cmu_49_03_jump_up_down_hop_one_foot.bvh", "cmu_131_04_start_hop_stop.bvh", "cmu_49_08_cartwheels.bvh",
-        "cmu_93_06_lindy_hop_dance.bvh", "cmu_02_01_walk.bvh"};
+    const std::vector<std::string> files = {"cmu_01_03_playground_climb_hang_swing.bvh",
+                                            "cmu_01_01_playground_forward_jumps.bvh",
+                                            "cmu_09_12_navigate_walk_forward_backward_sideways.bvh",
+                                            "cmu_55_01_dance_whirl.bvh",
+                                            "cmu_49_03_jump_up_down_hop_one_foot.bvh",
+                                            "cmu_131_04_start_hop_stop.bvh",
+                                            "cmu_49_08_cartwheels.bvh",
+                                            "cmu_93_06_lindy_hop_dance.bvh",
+                                            "cmu_02_01_walk.bvh"};
     AspectOptions every_frame;
     every_frame.analysis_rate = 0.0;
     std::vector<Aspects> parts;

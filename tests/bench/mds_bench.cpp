@@ -7,7 +7,6 @@
 // matrix (DIR/delta.npy), its classical start (DIR/start.npy), our non-metric MDS from that start
 // (DIR/ours.npy), and the wall time (start included), iterations and stress (DIR/ours.json).
 #include <benchmark/benchmark.h>
-
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -108,7 +107,8 @@ int export_comparison(const std::filesystem::path& dir) {
   std::ofstream(dir / "ours.json") << "{\"seconds\": " << ms / 1000 << ", \"start_seconds\": " << start_ms / 1000
                                    << ", \"iterations\": " << r.iterations << ", \"stress\": " << r.stress
                                    << ", \"threads\": " << thread_count() << "}\n";
-  std::cout << "wrote " << dir.string() << ": " << ms << " ms, " << r.iterations << " iterations, stress-1 " << r.stress << "\n";
+  std::cout << "wrote " << dir.string() << ": " << ms << " ms, " << r.iterations << " iterations, stress-1 " << r.stress
+            << "\n";
   return 0;
 }
 

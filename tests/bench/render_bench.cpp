@@ -21,19 +21,17 @@
 // Per ray the renderer's camera rays (16-wide packets) cost a third of a raw rtcIntersect1;
 // its shadow and ambient rays cost about 1.8x a raw rtcOccluded1, because they go on through
 // ghosts (six of the seven bodies) and ambient directions are incoherent.
-#include <benchmark/benchmark.h>
-
-#include <embree3/rtcore.h>
-#include <xmmintrin.h>
-#include <pmmintrin.h>
-
 #include <atomic>
+#include <benchmark/benchmark.h>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <embree3/rtcore.h>
 #include <limits>
 #include <map>
+#include <pmmintrin.h>
 #include <vector>
+#include <xmmintrin.h>
 
 #include "../render/scenes.h"
 #include "render/framing.h"
@@ -57,7 +55,8 @@ const Scene& scene(float aspect) {
   if (!fresh) return s;
   FramingRequest framing;
   for (int i = 0; i < 7; ++i) {
-    s.meshes.push_back(testing::figure(0.55f * static_cast<float>(i), 0.1f * std::sin(static_cast<float>(i)), 0.9f * static_cast<float>(i)));
+    s.meshes.push_back(testing::figure(0.55f * static_cast<float>(i), 0.1f * std::sin(static_cast<float>(i)),
+                                       0.9f * static_cast<float>(i)));
     framing.trajectory.push_back({0.55f * static_cast<float>(i), 0.95f, 0.0f});
   }
   const int ranks[7] = {4, 2, 6, 1, 5, 3, 7};
@@ -197,7 +196,8 @@ RTCRayHit ray_hit(const CameraRay& r, float tfar) {
 
 void RawPrimary(benchmark::State& state) {
   configure_threads();
-  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1)), spp = static_cast<int>(state.range(2));
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1)),
+            spp = static_cast<int>(state.range(2));
   const Scene& s = scene(static_cast<float>(w) / static_cast<float>(h));
   Raw raw(s);
   const CameraRays rays(s.camera, w, h);
@@ -226,7 +226,8 @@ void RawPrimary(benchmark::State& state) {
 
 void RawShadow(benchmark::State& state) {
   configure_threads();
-  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1)), spp = static_cast<int>(state.range(2));
+  const int w = static_cast<int>(state.range(0)), h = static_cast<int>(state.range(1)),
+            spp = static_cast<int>(state.range(2));
   const Scene& s = scene(static_cast<float>(w) / static_cast<float>(h));
   Raw raw(s);
   const CameraRays rays(s.camera, w, h);
@@ -288,9 +289,24 @@ void RenderPlain(benchmark::State& state) { Render(state, false); }
 void RenderOutline(benchmark::State& state) { Render(state, true); }
 
 // Raw loops first: Render reads their rates.
-BENCHMARK(RawPrimary)->Args({960, 540, 16})->Args({1920, 1080, 16})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
-BENCHMARK(RawShadow)->Args({960, 540, 16})->Args({1920, 1080, 16})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
-BENCHMARK(RenderPlain)->Args({960, 540, 16})->Args({1920, 1080, 16})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(RawPrimary)
+    ->Args({960, 540, 16})
+    ->Args({1920, 1080, 16})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
+BENCHMARK(RawShadow)
+    ->Args({960, 540, 16})
+    ->Args({1920, 1080, 16})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
+BENCHMARK(RenderPlain)
+    ->Args({960, 540, 16})
+    ->Args({1920, 1080, 16})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(2);
 BENCHMARK(RenderOutline)->Args({1920, 1080, 16})->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace

@@ -2,20 +2,18 @@
 // one, a lone .asf that is not a clip): the pictures, the manifest and the contact sheet; resuming
 // (nothing re-rendered, --force, one touched clip); shards that partition the library; the same
 // bytes for any --jobs; and one-line errors for bad arguments.
-#include <gtest/gtest.h>
-
 #include <OpenImageIO/imageio.h>
-
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
-#include "figures/contact_sheet.h"
 #include "cli/run_binary.h"
+#include "figures/contact_sheet.h"
 #include "test_paths.h"
 
 namespace synopsis {
@@ -58,8 +56,8 @@ std::map<std::string, fs::file_time_type> mtimes(const fs::path& out) {
 }
 
 std::string summary(int n, int rendered, int current, int failed) {
-  return std::to_string(n) + " clips: " + std::to_string(rendered) + " rendered, " + std::to_string(current) + " up to date, " +
-         std::to_string(failed) + " failed, ";
+  return std::to_string(n) + " clips: " + std::to_string(rendered) + " rendered, " + std::to_string(current) +
+         " up to date, " + std::to_string(failed) + " failed, ";
 }
 
 std::uint64_t fnv1a64(const std::string& s) {
@@ -217,19 +215,22 @@ TEST(Batch, BadArgumentsExitTwoWithOneLine) {
   fs::create_directories(dir / "empty");
   fs::copy_file(testing::test_mocap("cmu_131.asf"), dir / "empty" / "cmu_131.asf");  // an .asf alone is no clip
   const std::string lib = testing::test_mocap("");
-  for (const std::string args :
-       {"batch " + lib + " -o " + (dir / "o").string() + " --shard 0/2", "batch " + lib + " -o " + (dir / "o").string() + " --shard 3/2",
-        "batch " + lib + " -o " + (dir / "o").string() + " --shard x", "batch " + lib + " -o " + (dir / "o").string() + " --shard 1/2/3",
-        "batch " + lib + " -o " + (dir / "o").string() + " --width 64", "batch " + lib + " -o " + (dir / "o").string() + " --jobs 0",
-        "batch " + lib + " -o " + (dir / "o").string() + " --style poster", "batch " + lib,
-        "batch " + (dir / "missing").string() + " -o " + (dir / "o").string(),
-        "batch " + (dir / "empty").string() + " -o " + (dir / "o").string()}) {
+  for (const std::string args : {"batch " + lib + " -o " + (dir / "o").string() + " --shard 0/2",
+                                 "batch " + lib + " -o " + (dir / "o").string() + " --shard 3/2",
+                                 "batch " + lib + " -o " + (dir / "o").string() + " --shard x",
+                                 "batch " + lib + " -o " + (dir / "o").string() + " --shard 1/2/3",
+                                 "batch " + lib + " -o " + (dir / "o").string() + " --width 64",
+                                 "batch " + lib + " -o " + (dir / "o").string() + " --jobs 0",
+                                 "batch " + lib + " -o " + (dir / "o").string() + " --style poster", "batch " + lib,
+                                 "batch " + (dir / "missing").string() + " -o " + (dir / "o").string(),
+                                 "batch " + (dir / "empty").string() + " -o " + (dir / "o").string()}) {
     const Result r = run(args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << args;
   }
-  EXPECT_NE(run("batch " + lib + " -o " + (dir / "o").string() + " --shard 3/2").err.find("--shard"), std::string::npos);
+  EXPECT_NE(run("batch " + lib + " -o " + (dir / "o").string() + " --shard 3/2").err.find("--shard"),
+            std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "o"));
 }
 

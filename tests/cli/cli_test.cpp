@@ -1,14 +1,12 @@
 // The `synopsis` front end as a user meets it: exit codes, one-line errors, the JSON shapes other
 // tools read, and the files it writes.
-#include <gtest/gtest.h>
-
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 #include <OpenImageIO/imageio.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -131,7 +129,8 @@ TEST(Cli, OutputDoesNotDependOnTheThreadCount) {
 // BVH file to the Figure-4 overview. On failure the difference image is left beside the output.
 TEST(Cli, DefaultClipHeatmapsMatchTheGolden) {
   const fs::path dir = testing::scratch_dir("cli_golden");
-  const Result r = run("aspects " + testing::source_path("scenes/clips/cmu_131_04_start_hop_stop.bvh") + " -o " + dir.string());
+  const Result r =
+      run("aspects " + testing::source_path("scenes/clips/cmu_131_04_start_hop_stop.bvh") + " -o " + dir.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const OIIO::ImageBuf made((dir / "affinity.png").string());
   const OIIO::ImageBuf golden(testing::source_path("tests/golden/cmu_131_04_affinity.png"));
@@ -166,8 +165,8 @@ TEST(Cli, SelectJsonHasTheDocumentedShape) {
 }
 
 TEST(Cli, SelectRefusesRequestsThatCannotBeMet) {
-  for (const std::string args : {"--poses 0", "--poses 5000", "--method best", "--prior 9999", "--dims 0",
-                                 "--poses 3 --threshold 0.1"}) {
+  for (const std::string args :
+       {"--poses 0", "--poses 5000", "--method best", "--prior 9999", "--dims 0", "--poses 3 --threshold 0.1"}) {
     const Result r = run("select " + kWalk + " " + args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
@@ -240,7 +239,8 @@ TEST(Cli, RenderWritesThePictureAndTheReportShape) {
 
 TEST(Cli, TheStrobeReportsEveryCandidatesVerdict) {
   const fs::path dir = testing::scratch_dir("cli_render_strobe");
-  const Result r = run("render " + kWalk + kSmall + " -o " + (dir / "walk.png").string() + " --report " + (dir / "walk.json").string());
+  const Result r = run("render " + kWalk + kSmall + " -o " + (dir / "walk.png").string() + " --report " +
+                       (dir / "walk.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(slurp(dir / "walk.json"));
   EXPECT_EQ(j["style"], "strobe");
@@ -257,8 +257,8 @@ TEST(Cli, TheStrobeReportsEveryCandidatesVerdict) {
 
 TEST(Cli, TheExpandedStyleReportsItsLayout) {
   const fs::path dir = testing::scratch_dir("cli_render_expanded");
-  const Result r = run("render " + kWalk + kSmall + " --style expanded -o " + (dir / "walk.png").string() + " --report " +
-                       (dir / "walk.json").string());
+  const Result r = run("render " + kWalk + kSmall + " --style expanded -o " + (dir / "walk.png").string() +
+                       " --report " + (dir / "walk.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(slurp(dir / "walk.json"));
   for (const char* key : {"energy_before", "energy_after", "overlap_before", "overlap_after"})
@@ -324,18 +324,19 @@ TEST(Cli, RenderRefusesBadRequestsAndWritesNothing) {
   fs::create_directories(dir / "scenes");
   std::ofstream(dir / "scenes" / "bad.json") << "{\"clip\": \"" << kWalk << "\", \"camera\": {\"fov\": 500}}";
   std::ofstream(dir / "scenes" / "typo.json") << "{\"clip\": \"" << kWalk << "\", \"imgae\": {}}";
-  for (const std::string args : {"render " + kWalk + " -o " + (dir / "x.jpg").string(),
-                                 "render " + kWalk + kSmall,
-                                 "render /nonexistent.bvh -o " + (dir / "x.png").string(),
-                                 "render " + kWalk + " --poses 0 -o " + (dir / "x.png").string(),
-                                 "render " + (dir / "scenes" / "bad.json").string() + " -o " + (dir / "x.png").string(),
-                                 "render " + (dir / "scenes" / "typo.json").string() + " -o " + (dir / "x.png").string(),
-                                 "render " + kWalk + " --mesh a.obj -o " + (dir / "x.png").string()}) {
+  for (const std::string args :
+       {"render " + kWalk + " -o " + (dir / "x.jpg").string(), "render " + kWalk + kSmall,
+        "render /nonexistent.bvh -o " + (dir / "x.png").string(),
+        "render " + kWalk + " --poses 0 -o " + (dir / "x.png").string(),
+        "render " + (dir / "scenes" / "bad.json").string() + " -o " + (dir / "x.png").string(),
+        "render " + (dir / "scenes" / "typo.json").string() + " -o " + (dir / "x.png").string(),
+        "render " + kWalk + " --mesh a.obj -o " + (dir / "x.png").string()}) {
     const Result r = run(args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
   }
-  EXPECT_NE(run("render " + (dir / "scenes" / "bad.json").string() + " -o " + (dir / "x.png").string()).err.find("/camera/fov"),
+  EXPECT_NE(run("render " + (dir / "scenes" / "bad.json").string() + " -o " + (dir / "x.png").string())
+                .err.find("/camera/fov"),
             std::string::npos);
   EXPECT_FALSE(fs::exists(dir / "x.png"));
   EXPECT_FALSE(fs::exists(dir / "x.jpg"));

@@ -1,16 +1,15 @@
 // Interrupted runs lose nothing: a render or batch killed at any moment leaves no partial file and
 // every earlier output whole; SIGINT/SIGTERM stop a batch cleanly with its manifest written.
-#include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <csignal>
 #include <fcntl.h>
 #include <filesystem>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <thread>
+#include <unistd.h>
 #include <vector>
 
 #include "test_paths.h"
@@ -62,9 +61,10 @@ std::vector<std::string> names_in(const fs::path& dir) {
 TEST(Interrupt, ARenderKilledMidwayLeavesNoFileAndTheEarlierOnesWhole) {
   const fs::path dir = testing::scratch_dir("interrupt_render");
   const std::string earlier = testing::slurp(testing::source_path("scenes/gallery/thumbnail.png"));
-  fs::copy_file(testing::source_path("scenes/gallery/thumbnail.png"), dir / "big.png");  // an earlier picture at the same path
-  const pid_t pid = start({"render", testing::source_path("scenes/default.json"), "--width", "1920", "--height", "1080", "--spp", "256",
-                           "-o", (dir / "big.png").string(), "--report", (dir / "big.json").string()},
+  fs::copy_file(testing::source_path("scenes/gallery/thumbnail.png"),
+                dir / "big.png");  // an earlier picture at the same path
+  const pid_t pid = start({"render", testing::source_path("scenes/default.json"), "--width", "1920", "--height", "1080",
+                           "--spp", "256", "-o", (dir / "big.png").string(), "--report", (dir / "big.json").string()},
                           dir.parent_path() / (dir.filename().string() + ".log"));
   std::this_thread::sleep_for(1500ms);  // well into the render
   kill(pid, SIGKILL);
@@ -84,7 +84,8 @@ Library library(const std::string& name) {
   l.dir = testing::scratch_dir(name + "_lib");
   l.out = testing::scratch_dir(name + "_out");
   l.log = l.dir.parent_path() / (name + ".log");
-  for (const char* clip : {"cmu_02_01_walk.bvh", "cmu_93_06_lindy_hop_dance.bvh", "cmu_49_08_cartwheels.bvh", "cmu_131_04_start_hop_stop.bvh"}) {
+  for (const char* clip : {"cmu_02_01_walk.bvh", "cmu_93_06_lindy_hop_dance.bvh", "cmu_49_08_cartwheels.bvh",
+                           "cmu_131_04_start_hop_stop.bvh"}) {
     fs::copy_file(testing::test_mocap(clip), l.dir / clip);
     ++l.clips;
   }
@@ -98,7 +99,9 @@ void expect_no_partial_files(const Library& l) {
 TEST(Interrupt, SigtermStopsABatchCleanlyWithTheManifestOfTheClipsDone) {
   const Library l = library("interrupt_batch");
   // A strobe picture takes a second or so a clip: time to stop between two.
-  const pid_t pid = start({"batch", l.dir.string(), "-o", l.out.string(), "--style", "strobe", "--width", "480", "--height", "270", "--jobs", "1"}, l.log);
+  const pid_t pid = start({"batch", l.dir.string(), "-o", l.out.string(), "--style", "strobe", "--width", "480",
+                           "--height", "270", "--jobs", "1"},
+                          l.log);
   ASSERT_TRUE(appears(l.out / "cmu_02_01_walk.png") || appears(l.out / "cmu_131_04_start_hop_stop.png"));
   kill(pid, SIGTERM);
   const int status = wait_for(pid);
@@ -116,7 +119,9 @@ TEST(Interrupt, SigtermStopsABatchCleanlyWithTheManifestOfTheClipsDone) {
   EXPECT_NE(testing::slurp(l.log).find("stopped"), std::string::npos);
 
   // Resuming renders only what is left.
-  const pid_t again = start({"batch", l.dir.string(), "-o", l.out.string(), "--style", "strobe", "--width", "480", "--height", "270", "--jobs", "1"}, l.log);
+  const pid_t again = start({"batch", l.dir.string(), "-o", l.out.string(), "--style", "strobe", "--width", "480",
+                             "--height", "270", "--jobs", "1"},
+                            l.log);
   const int resumed = wait_for(again);
   ASSERT_TRUE(WIFEXITED(resumed) && WEXITSTATUS(resumed) == 0) << testing::slurp(l.log);
   const nlohmann::json all = nlohmann::json::parse(testing::slurp(l.out / "manifest.json"));
@@ -128,7 +133,9 @@ TEST(Interrupt, SigtermStopsABatchCleanlyWithTheManifestOfTheClipsDone) {
 
 TEST(Interrupt, ASecondSignalStopsABatchAtOnceAndStillLeavesNoPartialFile) {
   const Library l = library("interrupt_twice");
-  const pid_t pid = start({"batch", l.dir.string(), "-o", l.out.string(), "--style", "strobe", "--width", "480", "--height", "270", "--jobs", "2"}, l.log);
+  const pid_t pid = start({"batch", l.dir.string(), "-o", l.out.string(), "--style", "strobe", "--width", "480",
+                           "--height", "270", "--jobs", "2"},
+                          l.log);
   ASSERT_TRUE(appears(l.out / "cmu_02_01_walk.png") || appears(l.out / "cmu_93_06_lindy_hop_dance.png"));
   kill(pid, SIGINT);
   std::this_thread::sleep_for(100ms);

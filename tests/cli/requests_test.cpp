@@ -1,13 +1,11 @@
 // No request silently ignored: every `render` flag with every style is either honoured (the
 // output changes as the flag says) or refused (exit 2, one line, nothing written). The table
 // below is the contract; a style or flag added later gets a row or a column here.
-#include <gtest/gtest.h>
-
 #include <OpenImageIO/imageio.h>
-
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <gtest/gtest.h>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -30,7 +28,8 @@ struct Rendered {
 
 // The clip each style is tried on: the walk, and for the segments a walk whose path winds.
 std::string clip_for(const std::string& style) {
-  return testing::test_mocap(style == "segments" ? "cmu_09_12_navigate_walk_forward_backward_sideways.bvh" : "cmu_02_01_walk.bvh");
+  return testing::test_mocap(style == "segments" ? "cmu_09_12_navigate_walk_forward_backward_sideways.bvh"
+                                                 : "cmu_02_01_walk.bvh");
 }
 
 // One render into a fresh folder: the picture, its report and, with --obj, the meshes.
@@ -54,11 +53,14 @@ Rendered render(const std::string& style, const std::string& args, const std::st
   return run;
 }
 
-nlohmann::json report_of(const Rendered& r) { return r.report.empty() ? nlohmann::json() : nlohmann::json::parse(r.report); }
+nlohmann::json report_of(const Rendered& r) {
+  return r.report.empty() ? nlohmann::json() : nlohmann::json::parse(r.report);
+}
 
 // Small pictures, one sample: each style's base request, less what `flag` sets itself.
 std::string base(const std::string& style, const std::string& flag = "") {
-  const std::map<std::string, std::pair<int, int>> sizes = {{"strip", {360, 120}}, {"rows", {480, 240}}, {"panels", {320, 240}}, {"segments", {320, 180}}};
+  const std::map<std::string, std::pair<int, int>> sizes = {
+      {"strip", {360, 120}}, {"rows", {480, 240}}, {"panels", {320, 240}}, {"segments", {320, 180}}};
   const auto it = sizes.find(style);
   const auto [w, h] = it != sizes.end() ? it->second : std::pair<int, int>{160, 90};
   std::string args = "--style " + style;
@@ -74,13 +76,16 @@ struct Flag {
   std::function<void(const Rendered& base, const Rendered& with, const std::string& style)> honoured;
 };
 
-const std::vector<std::string> kStyles = {"strobe", "plain", "expanded", "thumbnail", "strip", "rows", "panels", "segments"};
+const std::vector<std::string> kStyles = {"strobe", "plain", "expanded", "thumbnail",
+                                          "strip",  "rows",  "panels",   "segments"};
 
 Verdict always(const std::string&) { return Verdict::kHonoured; }
 
 std::vector<Flag> flags() {
   const auto none = [](const Rendered&, const Rendered&, const std::string&) {};
-  const auto fixed_count = [](const std::string& s) { return s == "rows" || s == "panels" ? Verdict::kRefused : Verdict::kHonoured; };
+  const auto fixed_count = [](const std::string& s) {
+    return s == "rows" || s == "panels" ? Verdict::kRefused : Verdict::kHonoured;
+  };
   return {
       {"poses", "--poses 2", fixed_count,
        [](const Rendered&, const Rendered& with, const std::string& style) {
@@ -89,34 +94,50 @@ std::vector<Flag> flags() {
          else if (style == "thumbnail") EXPECT_LE(j["poses"].size(), 2u);
          else if (style != "segments") EXPECT_EQ(j["poses"].size(), 2u);
        }},
-      {"poses_as_fixed", "--poses 4", [](const std::string& s) { return s == "rows" ? Verdict::kRefused : Verdict::kHonoured; },
-       none},
-      {"width", "--width 200", always, [](const Rendered&, const Rendered& with, const std::string&) { EXPECT_EQ(with.width, 200); }},
-      {"height", "--height 150", always, [](const Rendered&, const Rendered& with, const std::string&) { EXPECT_EQ(with.height, 150); }},
-      {"spp", "--spp 2", always, [](const Rendered&, const Rendered& with, const std::string&) { EXPECT_EQ(report_of(with)["spp"], 2); }},
+      {"poses_as_fixed", "--poses 4",
+       [](const std::string& s) { return s == "rows" ? Verdict::kRefused : Verdict::kHonoured; }, none},
+      {"width", "--width 200", always,
+       [](const Rendered&, const Rendered& with, const std::string&) { EXPECT_EQ(with.width, 200); }},
+      {"height", "--height 150", always,
+       [](const Rendered&, const Rendered& with, const std::string&) { EXPECT_EQ(with.height, 150); }},
+      {"spp", "--spp 2", always,
+       [](const Rendered&, const Rendered& with, const std::string&) { EXPECT_EQ(report_of(with)["spp"], 2); }},
       {"seed", "--seed 7", always, none},
       {"no-outline", "--no-outline", always, none},
-      {"alpha", "--alpha", always, [](const Rendered&, const Rendered& with, const std::string&) { EXPECT_EQ(with.channels, 4); }},
-      {"trajectory", "--trajectory", [](const std::string& s) { return s == "segments" ? Verdict::kAlreadyOn : Verdict::kHonoured; }, none},
-      {"arrow", "--arrow", [](const std::string& s) { return s == "segments" ? Verdict::kAlreadyOn : Verdict::kHonoured; }, none},
+      {"alpha", "--alpha", always,
+       [](const Rendered&, const Rendered& with, const std::string&) { EXPECT_EQ(with.channels, 4); }},
+      {"trajectory", "--trajectory",
+       [](const std::string& s) { return s == "segments" ? Verdict::kAlreadyOn : Verdict::kHonoured; }, none},
+      {"arrow", "--arrow",
+       [](const std::string& s) { return s == "segments" ? Verdict::kAlreadyOn : Verdict::kHonoured; }, none},
       {"method", "--method uniform", always,
-       [](const Rendered&, const Rendered& with, const std::string&) { EXPECT_EQ(report_of(with)["method"], "uniform"); }},
-      {"layout", "--layout strip-4", [](const std::string& s) { return s == "panels" ? Verdict::kHonoured : Verdict::kRefused; },
-       [](const Rendered&, const Rendered& with, const std::string&) { EXPECT_EQ(report_of(with)["panels"].size(), 4u); }},
+       [](const Rendered&, const Rendered& with, const std::string&) {
+         EXPECT_EQ(report_of(with)["method"], "uniform");
+       }},
+      {"layout", "--layout strip-4",
+       [](const std::string& s) { return s == "panels" ? Verdict::kHonoured : Verdict::kRefused; },
+       [](const Rendered&, const Rendered& with, const std::string&) {
+         EXPECT_EQ(report_of(with)["panels"].size(), 4u);
+       }},
       {"rows", "--rows 2 3", [](const std::string& s) { return s == "rows" ? Verdict::kHonoured : Verdict::kRefused; },
        [](const Rendered&, const Rendered& with, const std::string&) {
-         EXPECT_EQ(report_of(with)["panels"].size(), 2u + 3u) << "two rows of three columns, the first row's third empty";
+         EXPECT_EQ(report_of(with)["panels"].size(), 2u + 3u)
+             << "two rows of three columns, the first row's third empty";
        }},
-      {"segments", "--segments 1", [](const std::string& s) { return s == "segments" ? Verdict::kHonoured : Verdict::kRefused; },
+      {"segments", "--segments 1",
+       [](const std::string& s) { return s == "segments" ? Verdict::kHonoured : Verdict::kRefused; },
        [](const Rendered& plain, const Rendered& with, const std::string&) {
          EXPECT_EQ(report_of(with)["segments"].size(), 1u);
          EXPECT_GT(report_of(plain)["segments"].size(), 1u);
        }},
-      {"mesh", "--mesh " + testing::source_path("scenes/meshes/makehuman_hm08_body_apose.obj") + " --rig-map " +
-                   testing::source_path("scenes/rigs/makehuman_cmu.json"),
+      {"mesh",
+       "--mesh " + testing::source_path("scenes/meshes/makehuman_hm08_body_apose.obj") + " --rig-map " +
+           testing::source_path("scenes/rigs/makehuman_cmu.json"),
        always, none},
       {"obj", "--obj", always,
-       [](const Rendered&, const Rendered& with, const std::string&) { EXPECT_NE(with.obj.find("\nv "), std::string::npos) << "a mesh written"; }},
+       [](const Rendered&, const Rendered& with, const std::string&) {
+         EXPECT_NE(with.obj.find("\nv "), std::string::npos) << "a mesh written";
+       }},
   };
 }
 
@@ -160,7 +181,8 @@ TEST(Requests, Segments) { walk_style("segments"); }
 TEST(Requests, AnalysisFlagsChangeThePicks) {
   const Rendered plain = render("plain", base("plain"), "analysis_base");
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
-  for (const std::string args : {"--rate 15", "--no-smooth", "--loess-bandwidth 0.3", "--loess-degree 1", "--scale 2"}) {
+  for (const std::string args :
+       {"--rate 15", "--no-smooth", "--loess-bandwidth 0.3", "--loess-degree 1", "--scale 2"}) {
     const Rendered with = render("plain", base("plain") + " " + args, "analysis");
     ASSERT_EQ(with.exit_code, 0) << args << ": " << with.err;
     EXPECT_NE(with.report, plain.report) << args << " changed nothing";
@@ -171,15 +193,21 @@ TEST(Requests, AnalysisFlagsChangeThePicks) {
 TEST(Requests, MethodSettingsTheMethodDoesNotUseAreRefused) {
   const fs::path dir = testing::scratch_dir("requests_method");
   const std::string scene = (dir / "s.json").string();
-  std::ofstream(scene) << R"({"clip": ")" << testing::test_mocap("cmu_02_01_walk.bvh")
-                       << R"(", "selection": {"method": "uniform", "dims": 4}, "image": {"width": 64, "height": 36, "spp": 1}})";
-  const testing::RunResult r = testing::run_synopsis("render " + scene + " -o " + (dir / "p.png").string(), "requests_method_run");
+  std::ofstream(scene)
+      << R"({"clip": ")" << testing::test_mocap("cmu_02_01_walk.bvh")
+      << R"(", "selection": {"method": "uniform", "dims": 4}, "image": {"width": 64, "height": 36, "spp": 1}})";
+  const testing::RunResult r =
+      testing::run_synopsis("render " + scene + " -o " + (dir / "p.png").string(), "requests_method_run");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("method 'uniform' reduces no dimensions, so dims does not apply"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "p.png"));
-  const testing::RunResult s = testing::run_synopsis("select " + testing::test_mocap("cmu_02_01_walk.bvh") + " --method simplify --prior 120", "requests_select");
+  const testing::RunResult s = testing::run_synopsis(
+      "select " + testing::test_mocap("cmu_02_01_walk.bvh") + " --method simplify --prior 120", "requests_select");
   EXPECT_EQ(s.exit_code, 2);
-  EXPECT_NE(s.err.find("method 'simplify' is a baseline without the paper's selection (Eq. 6-8), so priors does not apply"), std::string::npos) << s.err;
+  EXPECT_NE(
+      s.err.find("method 'simplify' is a baseline without the paper's selection (Eq. 6-8), so priors does not apply"),
+      std::string::npos)
+      << s.err;
 }
 
 }  // namespace

@@ -1,14 +1,13 @@
 // embed(): known configurations recovered, the automatic dimension, degenerate clips, validation.
 #include "embedding/embedding.h"
 
-#include <gtest/gtest.h>
-
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <gtest/gtest.h>
 
 #include "embedding/dimension.h"
-#include "motion/clip.h"
 #include "embedding/shape_error.h"
+#include "motion/clip.h"
 #include "test_paths.h"
 #include "util/error.h"
 #include "util/parallel.h"
@@ -128,7 +127,8 @@ TEST(Embed, RmdsIsInvariantToAMonotoneTransformationOfTheDistances) {
   // Metric MDS sees the chords as they are and bends the spacing.
   EmbeddingOptions metric_options = options;
   metric_options.method = EmbeddingMethod::kMds;
-  const double metric_error = (canonical(embed(arc, metric_options).points) - canonical(line.points)).cwiseAbs().maxCoeff();
+  const double metric_error =
+      (canonical(embed(arc, metric_options).points) - canonical(line.points)).cwiseAbs().maxCoeff();
   EXPECT_LT(rmds_error, 1e-3);
   EXPECT_GT(metric_error, 5.0 * rmds_error);
 }
@@ -177,7 +177,8 @@ TEST(Embed, TheTimeWindowReachesTheMatricesOnBothPaths) {
   for (int exact_limit : {500, 2}) {
     SCOPED_TRACE(exact_limit);
     const Embedding plain = embed(aspects, {.dims = 5, .exact_limit = exact_limit});
-    const Embedding windowed = embed(aspects, {.dims = 5, .exact_limit = exact_limit, .affinity = {.time_window = true}});
+    const Embedding windowed =
+        embed(aspects, {.dims = 5, .exact_limit = exact_limit, .affinity = {.time_window = true}});
     EXPECT_TRUE(windowed.points.allFinite());
     EXPECT_GT((windowed.points - plain.points).norm(), 1e-3 * plain.points.norm());
   }
@@ -235,8 +236,8 @@ TEST(Embed, TwoFramesGiveOneFiniteDimension) {
   Eigen::MatrixXd x(2, 3);
   x << 0, 1, 2, 1, 0, 2;
   const Aspects two = same_features(x);
-  for (EmbeddingMethod method : {EmbeddingMethod::kRmds, EmbeddingMethod::kMds, EmbeddingMethod::kClassical,
-                                 EmbeddingMethod::kPca}) {
+  for (EmbeddingMethod method :
+       {EmbeddingMethod::kRmds, EmbeddingMethod::kMds, EmbeddingMethod::kClassical, EmbeddingMethod::kPca}) {
     SCOPED_TRACE(embedding_method_name(method));
     const Embedding e = embed_with(two, method);
     ASSERT_EQ(e.dims(), 1);

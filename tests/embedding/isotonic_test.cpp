@@ -1,10 +1,9 @@
 // Pool-adjacent-violators against answers worked by hand and a brute-force reference.
 #include "embedding/isotonic.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cstdint>
+#include <gtest/gtest.h>
 #include <random>
 #include <vector>
 
@@ -82,7 +81,7 @@ TEST(Isotonic, MonotoneIdempotentAndOrthogonal) {
     const std::vector<double> ws = weighted ? w : std::vector<double>{};
     const std::vector<double> z = fit(y, ws);
     ASSERT_TRUE(std::is_sorted(z.begin(), z.end()));  // exactly, in floating point
-    EXPECT_EQ(fit(z, ws), z);                          // bit for bit
+    EXPECT_EQ(fit(z, ws), z);                         // bit for bit
     // A projection onto a cone: the residual is orthogonal to the fit, and sums to 0 per pool.
     double cross = 0.0, scale = 0.0;
     for (int i = 0; i < n; ++i) {

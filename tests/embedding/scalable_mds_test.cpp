@@ -2,15 +2,14 @@
 // its stress against exact SMACOF's on a real clip.
 #include "embedding/scalable_mds.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <set>
 
 #include "embedding/embedding.h"
-#include "motion/clip.h"
 #include "embedding/shape_error.h"
+#include "motion/clip.h"
 #include "test_paths.h"
 #include "util/parallel.h"
 
@@ -68,7 +67,8 @@ TEST(SparseProblem, PairsAreRandomPartnersAndTemporalNeighbours) {
   for (int q = 0; q < p.pair_count(); ++q) EXPECT_EQ(p.distances[1][q], p.distances[0][q]);
   // Each aspect's order sorts its distances.
   for (int k = 0; k < kAspectCount; ++k)
-    for (int q = 1; q < p.pair_count(); ++q) ASSERT_LE(p.distances[k][p.order[k][q - 1]], p.distances[k][p.order[k][q]]);
+    for (int q = 1; q < p.pair_count(); ++q)
+      ASSERT_LE(p.distances[k][p.order[k][q - 1]], p.distances[k][p.order[k][q]]);
 }
 
 TEST(SparseProblem, DistancesAreOverTheirRmsOnTheRandomPairs) {

@@ -3,11 +3,10 @@
 // bytes do not depend on the thread count.
 #include "embedding/smacof.h"
 
-#include <gtest/gtest.h>
-
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 #include <numeric>
 #include <random>
@@ -142,7 +141,8 @@ TEST(Smacof, NonMetricIgnoresMonotoneTransforms) {
   // Transformed in double, so that distinct values stay distinct in float; exp - 1 keeps the
   // diagonal 0.
   const Eigen::MatrixXd wide = delta.cast<double>();
-  for (const Eigen::MatrixXf& transformed : {as_float(wide.array().cube().matrix()), as_float(wide.array().exp().matrix() - Eigen::MatrixXd::Ones(80, 80))}) {
+  for (const Eigen::MatrixXf& transformed : {as_float(wide.array().cube().matrix()),
+                                             as_float(wide.array().exp().matrix() - Eigen::MatrixXd::Ones(80, 80))}) {
     const SmacofResult r = smacof(one(transformed), start, {});
     EXPECT_EQ(r.iterations, base.iterations);
     EXPECT_NEAR(r.stress, base.stress, 1e-9);
@@ -228,7 +228,8 @@ TEST(Smacof, StressNeverIncreases) {
     const SmacofResult r = smacof(views, start, {.metric = metric, .tolerance = 0.0, .max_iterations = 200});
     ASSERT_EQ(r.history.size(), static_cast<size_t>(r.iterations));
     EXPECT_GT(r.history.front(), 1.2 * r.history.back()) << metric;
-    for (size_t t = 1; t < r.history.size(); ++t) ASSERT_LE(r.history[t], r.history[t - 1] * (1 + 1e-9)) << metric << " " << t;
+    for (size_t t = 1; t < r.history.size(); ++t)
+      ASSERT_LE(r.history[t], r.history[t - 1] * (1 + 1e-9)) << metric << " " << t;
   }
 }
 
@@ -293,7 +294,8 @@ TEST(Smacof, SameBytesOnOneOrTwoThreads) {
       for (const int threads : {1, 2}) {
         set_thread_count(threads);
         start = classical_mds(views[0], 5);
-        runs.push_back(smacof(views, start, {.metric = metric, .max_iterations = 40}, weighted ? w : Eigen::MatrixXf()));
+        runs.push_back(
+            smacof(views, start, {.metric = metric, .max_iterations = 40}, weighted ? w : Eigen::MatrixXf()));
       }
       set_thread_count(0);
       EXPECT_EQ(runs[0].points, runs[1].points) << metric << weighted;

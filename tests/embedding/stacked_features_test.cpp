@@ -1,10 +1,9 @@
 // The unreduced curve (raw) and PCA: known answers.
 #include "embedding/stacked_features.h"
 
-#include <gtest/gtest.h>
-
 #include <Eigen/Geometry>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <random>
 
 #include "affinity/affinity.h"

@@ -1,9 +1,8 @@
 #include "figures/colormap.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdlib>
+#include <gtest/gtest.h>
 #include <limits>
 
 namespace synopsis {
@@ -26,8 +25,8 @@ TEST(Turbo, MatchesThePublishedTableBetweenKnots) {
     int index;
     Rgb8 rgb;
   };
-  for (const Entry& e : {Entry{37, {71, 120, 240}}, Entry{128, {164, 252, 60}}, Entry{201, {243, 99, 21}},
-                         Entry{254, {126, 5, 2}}}) {
+  for (const Entry& e :
+       {Entry{37, {71, 120, 240}}, Entry{128, {164, 252, 60}}, Entry{201, {243, 99, 21}}, Entry{254, {126, 5, 2}}}) {
     const Rgb8 c = turbo(e.index / 255.0);
     EXPECT_LE(std::abs(c.r - e.rgb.r), 1) << e.index;
     EXPECT_LE(std::abs(c.g - e.rgb.g), 1) << e.index;

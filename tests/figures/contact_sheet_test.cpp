@@ -4,10 +4,9 @@
 #include "figures/contact_sheet.h"
 
 #include <OpenImageIO/imageio.h>
-#include <gtest/gtest.h>
-
 #include <array>
 #include <cstdint>
+#include <gtest/gtest.h>
 #include <vector>
 
 #include "io/png.h"
@@ -51,8 +50,8 @@ void expect_near(Rgb got, Rgb want, const std::string& what) {
 
 TEST(ContactSheet, GridHasAboutAsManyRowsAsColumns) {
   const ContactSheetOptions o;
-  const std::array<std::array<int, 3>, 8> cases = {{{0, 1, 0}, {1, 1, 1}, {2, 2, 1}, {3, 2, 2}, {4, 2, 2}, {5, 3, 2},
-                                                    {10, 4, 3}, {11, 4, 3}}};
+  const std::array<std::array<int, 3>, 8> cases = {
+      {{0, 1, 0}, {1, 1, 1}, {2, 2, 1}, {3, 2, 2}, {4, 2, 2}, {5, 3, 2}, {10, 4, 3}, {11, 4, 3}}};
   for (const auto& [n, columns, rows] : cases) {
     const ContactSheetLayout l = contact_sheet_layout(n, o);
     EXPECT_EQ(l.columns, columns) << n;

@@ -2,10 +2,9 @@
 #pragma once
 
 #include <OpenImageIO/imageio.h>
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
+#include <gtest/gtest.h>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -30,8 +29,12 @@ inline FigurePng read_figure_png(const std::filesystem::path& path) {
   auto in = OIIO::ImageInput::open(path.string());
   if (!in) throw std::runtime_error("cannot read " + path.string());
   const OIIO::ImageSpec& spec = in->spec();
-  FigurePng png{spec.width, spec.height, spec.nchannels, spec.get_string_attribute("Software"),
-                spec.get_string_attribute("ImageDescription"), {}};
+  FigurePng png{spec.width,
+                spec.height,
+                spec.nchannels,
+                spec.get_string_attribute("Software"),
+                spec.get_string_attribute("ImageDescription"),
+                {}};
   EXPECT_EQ(spec.format, OIIO::TypeDesc::UINT8);
   png.pixels.resize(static_cast<size_t>(png.width) * png.height * png.channels);
   EXPECT_TRUE(in->read_image(0, 0, 0, png.channels, OIIO::TypeDesc::UINT8, png.pixels.data()));

@@ -1,11 +1,10 @@
 #include "figures/heatmap.h"
 
-#include <gtest/gtest.h>
-
 #include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -77,7 +76,8 @@ TEST(Heatmap, LargeMatricesAreBoxAveraged) {
 TEST(Heatmap, GridPlacesFourPanelsInReadingOrder) {
   const Eigen::MatrixXf hot = hot_block_matrix();
   const Eigen::MatrixXf flat = Eigen::MatrixXf::Ones(42, 42);
-  const std::array<HeatmapPanel, 4> panels{{{hot, "positions"}, {flat, "angles"}, {flat, "velocities"}, {hot, "angular speeds"}}};
+  const std::array<HeatmapPanel, 4> panels{
+      {{hot, "positions"}, {flat, "angles"}, {flat, "velocities"}, {hot, "angular speeds"}}};
   const fs::path path = testing::scratch_dir("heatmap_grid") / "grid.png";
   write_heatmap_grid_png(path, panels, {1.0 / 30, 1, 4}, "walk");
   const Png png = read_figure_png(path);

@@ -1,11 +1,10 @@
 #include "figures/selection_plot.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <limits>
 #include <numbers>
 #include <sstream>

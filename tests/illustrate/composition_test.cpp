@@ -1,7 +1,6 @@
 #include "illustrate/composition.h"
 
 #include <gtest/gtest.h>
-
 #include <vector>
 
 #include "util/error.h"
@@ -55,14 +54,15 @@ TEST(Composition, ExtraPosesAreAddedOnlyWhereTheSpaceIsFree) {
   CompositionOptions o;
   o.extra_poses = 1;
   const auto d = compose_strobe(c.masks, 20, 10, 4, 1, o);
-  EXPECT_EQ(states(d), (std::vector<PoseState>{PoseState::kOpaque, PoseState::kLeftOut, PoseState::kOpaque, PoseState::kLeftOut}));
+  EXPECT_EQ(states(d),
+            (std::vector<PoseState>{PoseState::kOpaque, PoseState::kLeftOut, PoseState::kOpaque, PoseState::kLeftOut}));
 }
 
 TEST(Composition, LeftOutPosesDoNotCountAsPlaced) {
   Canvas c;
   c.fill(0, 0, 4);
-  c.fill(1, 0, 8);   // buries rank 1: left out
-  c.fill(2, 5, 8);   // lies only on the left-out rank 2: free space
+  c.fill(1, 0, 8);  // buries rank 1: left out
+  c.fill(2, 5, 8);  // lies only on the left-out rank 2: free space
   const auto d = compose_strobe(c.masks, 20, 10, 3, 3);
   EXPECT_EQ(d[2].state, PoseState::kOpaque);
   EXPECT_DOUBLE_EQ(d[2].overlap, 0.0);

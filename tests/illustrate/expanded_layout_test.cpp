@@ -1,8 +1,7 @@
 #include "illustrate/expanded_layout.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 #include <vector>
 
@@ -122,14 +121,14 @@ TEST(ExpandedEnergy, TermsHaveTheirKnownValues) {
   EXPECT_DOUBLE_EQ(e.occlusion, o.occlusion_weight);
   EXPECT_DOUBLE_EQ(e.distance, 1.0);
   EXPECT_DOUBLE_EQ(e.orientation, 1.0);  // no direction left: cos counts as 0
-  off[1] = Vector2d(-15, 0);  // half-way in: s = 0.75
+  off[1] = Vector2d(-15, 0);             // half-way in: s = 0.75
   EXPECT_DOUBLE_EQ(layout_energy(two, off, o).occlusion, o.occlusion_weight * 0.0625);
 
   // The proximity range [gap, gap + slack] costs nothing anywhere inside it.
   o.gap = 5;
   o.gap_slack = 10;
   EXPECT_EQ(layout_energy(two, zeros(2), o).distance, 0);  // gap 10
-  off[1] = Vector2d(10, 0);  // gap 20: 5 past the range, over R = 20
+  off[1] = Vector2d(10, 0);                                // gap 20: 5 past the range, over R = 20
   EXPECT_DOUBLE_EQ(layout_energy(two, off, o).distance, 0.0625);
 
   // The anchor: w_a |o|^2 / a^2.
@@ -198,7 +197,8 @@ TEST(ExpandedLayout, ALayoutWithoutOcclusionStaysAlmostUnchanged) {
   EXPECT_EQ(r.overlap_before, 0.0);
   EXPECT_EQ(r.overlap_after, 0.0);
   EXPECT_LE(r.energy_after, r.energy_before);
-  for (size_t i = 0; i < e.size(); ++i) EXPECT_LT(r.offsets[i].norm(), 3.0) << i << " " << r.offsets[i].transpose();  // < 0.3 radius
+  for (size_t i = 0; i < e.size(); ++i)
+    EXPECT_LT(r.offsets[i].norm(), 3.0) << i << " " << r.offsets[i].transpose();  // < 0.3 radius
 }
 
 TEST(ExpandedLayout, AnOutOfOrderLayoutEndsInOrder) {

@@ -4,10 +4,9 @@
 // at; SYNOPSIS_UPDATE_GOLDEN=1 writes the new pictures over the goldens instead.
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
-#include <gtest/gtest.h>
-
 #include <cstdlib>
 #include <filesystem>
+#include <gtest/gtest.h>
 
 #include "illustrate/render_job.h"
 #include "io/page_file.h"
@@ -26,16 +25,18 @@ SceneSpec small(const std::string& scene_file, const std::string& style, int wid
 
 void expect_golden(const std::string& scene_file, const std::string& style, int width, int height, int spp = 8) {
   const RenderJobResult r = run_render_job(small(scene_file, style, width, height, spp), {});
-  const std::string name = style + "_" + std::filesystem::path(scene_file).stem().string() + "_" + std::to_string(width) + "x" +
-                           std::to_string(height);
+  const std::string name = style + "_" + std::filesystem::path(scene_file).stem().string() + "_" +
+                           std::to_string(width) + "x" + std::to_string(height);
   write_page(name + ".png", r.page, {});
   const std::string golden_path = testing::source_path("tests/golden/" + name + ".png");
-  if (std::getenv("SYNOPSIS_UPDATE_GOLDEN")) std::filesystem::copy_file(name + ".png", golden_path, std::filesystem::copy_options::overwrite_existing);
+  if (std::getenv("SYNOPSIS_UPDATE_GOLDEN"))
+    std::filesystem::copy_file(name + ".png", golden_path, std::filesystem::copy_options::overwrite_existing);
   OIIO::ImageBuf golden(golden_path), fresh(name + ".png");
   ASSERT_TRUE(golden.read()) << "missing golden image; the new one is build/" << name << ".png";
   ASSERT_TRUE(fresh.read());
   const OIIO::ImageBufAlgo::CompareResults c = OIIO::ImageBufAlgo::compare(fresh, golden, 0.0f, 0.0f);
-  EXPECT_EQ(c.nfail, 0u) << c.nfail << " pixels differ, by at most " << c.maxerror * 255 << " levels; see build/" << name << ".png";
+  EXPECT_EQ(c.nfail, 0u) << c.nfail << " pixels differ, by at most " << c.maxerror * 255 << " levels; see build/"
+                         << name << ".png";
   if (c.nfail > 0) {
     OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(fresh, golden);
     diff = OIIO::ImageBufAlgo::mul(diff, 4.0f);

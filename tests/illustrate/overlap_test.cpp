@@ -1,7 +1,6 @@
 #include "illustrate/overlap.h"
 
 #include <gtest/gtest.h>
-
 #include <vector>
 
 #include "util/error.h"
@@ -22,9 +21,9 @@ struct Canvas {
 
 TEST(Overlap, HandMadeMasksGiveTheirKnownAnswers) {
   Canvas c(10, 10);
-  c.fill(0, 0, 0, 4, 5);   // 20 pixels
-  c.fill(1, 2, 0, 6, 2);   // 8 pixels, 4 of them over instance 0
-  c.fill(2, 8, 8, 10, 10); // 4 pixels alone
+  c.fill(0, 0, 0, 4, 5);    // 20 pixels
+  c.fill(1, 2, 0, 6, 2);    // 8 pixels, 4 of them over instance 0
+  c.fill(2, 8, 8, 10, 10);  // 4 pixels alone
   const OverlapReport r = measure_overlap(c.masks, 10, 10, 4);
   ASSERT_EQ(r.silhouettes.size(), 4u);
   EXPECT_EQ(r.silhouettes[0].pixels, 20);

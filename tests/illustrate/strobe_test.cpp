@@ -2,19 +2,18 @@
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <limits>
 
 #include "illustrate/render_job.h"
 #include "io/frame_file.h"
 #include "rig/mannequin.h"
 #include "test_paths.h"
-#include "util/srgb.h"
 #include "util/error.h"
 #include "util/parallel.h"
+#include "util/srgb.h"
 
 namespace synopsis {
 namespace {
@@ -26,8 +25,10 @@ const Clip& hop() {
 
 std::vector<KeyPose> some_poses() {
   // Ranks 1..4 at a stride, the hop (689) and two strides.
-  return {{1, 689, 689 * hop().motion.frame_time, 0.3, 0}, {2, 209, 209 * hop().motion.frame_time, 0.2, 0},
-          {3, 869, 869 * hop().motion.frame_time, 0.2, 0}, {4, 325, 325 * hop().motion.frame_time, 0.1, 0}};
+  return {{1, 689, 689 * hop().motion.frame_time, 0.3, 0},
+          {2, 209, 209 * hop().motion.frame_time, 0.2, 0},
+          {3, 869, 869 * hop().motion.frame_time, 0.2, 0},
+          {4, 325, 325 * hop().motion.frame_time, 0.1, 0}};
 }
 
 const PictureSettings kSmall{200, 80, 4, true};
@@ -210,7 +211,8 @@ TEST(Strobe, PropsAreDrawnButLeftOutOfTheReport) {
   PropSpec box;
   box.obj = (dir / "box.obj").string();
   box.scale = 3.0;
-  box.translate = Eigen::Vector3d(hop().motion.translation(700, 0).x(), 0.0, hop().motion.translation(700, 0).z() - 20.0);
+  box.translate =
+      Eigen::Vector3d(hop().motion.translation(700, 0).x(), 0.0, hop().motion.translation(700, 0).z() - 20.0);
   scene.props.push_back(box);
   const RenderJobResult r = run_render_job(scene, {});
   ASSERT_EQ(r.panels[0].scene.world.instances.size(), 4u);
@@ -230,8 +232,10 @@ TEST(Strobe, AnAlphaImageHasAShadowCatcherFloor) {
   SceneSpec scene = small_scene();
   scene.image.alpha = true;
   const Rig rig = make_mannequin(hop().skeleton);
-  EXPECT_TRUE(build_strobe(hop(), some_poses(), rig, strobe_look(scene), kSmall, default_materials()).world.floor.shadow_catcher);
-  EXPECT_FALSE(build_strobe(hop(), some_poses(), rig, strobe_look(small_scene()), kSmall, default_materials()).world.floor.shadow_catcher);
+  EXPECT_TRUE(build_strobe(hop(), some_poses(), rig, strobe_look(scene), kSmall, default_materials())
+                  .world.floor.shadow_catcher);
+  EXPECT_FALSE(build_strobe(hop(), some_poses(), rig, strobe_look(small_scene()), kSmall, default_materials())
+                   .world.floor.shadow_catcher);
 }
 
 }  // namespace

@@ -31,10 +31,10 @@ TEST(StylePlan, EachStylesOwnSettings) {
     bool probe;
   };
   const Row table[] = {
-      {Style::kStrobe, 7, 4, 1280, 720, 16, true},     {Style::kPlain, 7, 0, 1280, 720, 16, false},
-      {Style::kExpanded, 7, 0, 1280, 720, 16, true},   {Style::kThumbnail, 3, 0, 320, 180, 8, true},
+      {Style::kStrobe, 7, 4, 1280, 720, 16, true},         {Style::kPlain, 7, 0, 1280, 720, 16, false},
+      {Style::kExpanded, 7, 0, 1280, 720, 16, true},       {Style::kThumbnail, 3, 0, 320, 180, 8, true},
       {Style::kStrip, 7, 0, 240 * 7 + 32, 420, 16, false}, {Style::kRows, 7, 0, 200 * 7 + 32, 3 * 300 + 32, 16, false},
-      {Style::kPanels, 4, 0, 1600, 1200, 16, false},   {Style::kSegments, 4, 4, 1600, 900, 16, true},
+      {Style::kPanels, 4, 0, 1600, 1200, 16, false},       {Style::kSegments, 4, 4, 1600, 900, 16, true},
   };
   for (const Row& row : table) {
     const StylePlan p = plan_style(of(row.style));
@@ -45,7 +45,8 @@ TEST(StylePlan, EachStylesOwnSettings) {
     EXPECT_EQ(p.height, row.height);
     EXPECT_EQ(p.spp, row.spp);
     EXPECT_EQ(p.probe, row.probe);
-    EXPECT_EQ(p.layout.has_value(), row.style == Style::kStrip || row.style == Style::kRows || row.style == Style::kPanels);
+    EXPECT_EQ(p.layout.has_value(),
+              row.style == Style::kStrip || row.style == Style::kRows || row.style == Style::kPanels);
   }
 }
 
@@ -87,7 +88,8 @@ TEST(StylePlan, WhatIsAskedForIsHonoured) {
 
   SceneSpec panels = of(Style::kPanels);
   panels.background = Eigen::Vector3f(0.5f, 0.5f, 0.5f);
-  EXPECT_EQ(plan_style(panels).layout->page.background, Eigen::Vector3f(0.5f, 0.5f, 0.5f)) << "over the layout's page colour";
+  EXPECT_EQ(plan_style(panels).layout->page.background, Eigen::Vector3f(0.5f, 0.5f, 0.5f))
+      << "over the layout's page colour";
   panels.layout = "strip-6";
   EXPECT_EQ(plan_style(panels).poses, 6);
 
@@ -116,13 +118,18 @@ TEST(StylePlan, WhatAStyleWouldNotHonourIsRefused) {
 
   s = of(Style::kPanels);
   s.selection.poses = 2;
-  EXPECT_EQ(refusal(s), "the layout grid-2x2 has 4 panels: poses (--poses) must be 4 or left out, not 2 (or choose a layout with that many panels)");
+  EXPECT_EQ(refusal(s),
+            "the layout grid-2x2 has 4 panels: poses (--poses) must be 4 or left out, not 2 (or choose a layout with "
+            "that many panels)");
   s = of(Style::kRows);
   s.selection.poses = 9;
-  EXPECT_EQ(refusal(s), "rows shows the first 7 ranked poses at most: poses (--poses) must be 7 or left out, not 9 (--rows sets the poses of each row)");
+  EXPECT_EQ(refusal(s),
+            "rows shows the first 7 ranked poses at most: poses (--poses) must be 7 or left out, not 9 (--rows sets "
+            "the poses of each row)");
   s = of(Style::kRows);
   s.rows = std::vector<int>{30, 40};
-  EXPECT_EQ(refusal(s), "rows: 2 rows of 40 columns are too many panels: the limit is 64 (SYNOPSIS_MAX_PANELS raises it)");
+  EXPECT_EQ(refusal(s),
+            "rows: 2 rows of 40 columns are too many panels: the limit is 64 (SYNOPSIS_MAX_PANELS raises it)");
 
   s = of(Style::kStrobe);
   s.image.alpha = true;
@@ -130,16 +137,21 @@ TEST(StylePlan, WhatAStyleWouldNotHonourIsRefused) {
   EXPECT_EQ(refusal(s), "a transparent picture (alpha) has no background colour: leave out \"background\" or alpha");
   s.background.reset();
   s.floor.colour = Eigen::Vector3f::Ones();
-  EXPECT_EQ(refusal(s), "a transparent picture (alpha) draws the floor as its shadows only: leave out the floor colour or alpha");
+  EXPECT_EQ(refusal(s),
+            "a transparent picture (alpha) draws the floor as its shadows only: leave out the floor colour or alpha");
 
   s = of(Style::kStrobe);
   s.image.width = 16384;
   s.image.height = 16384;
-  EXPECT_EQ(refusal(s), "a picture of 16384 x 16384 pixels is too large: the limit is 33554432 (SYNOPSIS_MAX_IMAGE_PIXELS raises it)");
+  EXPECT_EQ(
+      refusal(s),
+      "a picture of 16384 x 16384 pixels is too large: the limit is 33554432 (SYNOPSIS_MAX_IMAGE_PIXELS raises it)");
   s.image.width = 3840;
   s.image.height = 2160;
   s.image.spp = 4096;
-  EXPECT_EQ(refusal(s), "3840 x 2160 pixels at 4096 samples are too many samples: the limit is 8589934592 (SYNOPSIS_MAX_SAMPLES raises it)");
+  EXPECT_EQ(refusal(s),
+            "3840 x 2160 pixels at 4096 samples are too many samples: the limit is 8589934592 (SYNOPSIS_MAX_SAMPLES "
+            "raises it)");
 }
 
 TEST(StylePlan, AnotherStyleTakesItsOwnSettings) {

@@ -1,8 +1,7 @@
 // The styles made of panels (strip, rows, panels, segments), the thumbnail and the direction
 // cues, through run_render_job: what each puts where.
-#include <gtest/gtest.h>
-
 #include <algorithm>
+#include <gtest/gtest.h>
 #include <set>
 
 #include "illustrate/render_job.h"
@@ -51,7 +50,8 @@ TEST(Styles, AStripShowsTheRankedPosesOneAPanelInTimeOrderWithOneView) {
       EXPECT_FLOAT_EQ(p.scene.world.floor.height, r.panels[0].scene.world.floor.height) << "one floor";
       // The cameras differ by a slide along the view's right only: the same distance, the same scale.
       const Eigen::Vector3f slide = p.scene.camera.eye - r.panels[0].scene.camera.eye;
-      EXPECT_LT((slide - slide.dot(p.scene.camera.right()) * p.scene.camera.right()).norm(), 1e-3f * (1.0f + slide.norm()));
+      EXPECT_LT((slide - slide.dot(p.scene.camera.right()) * p.scene.camera.right()).norm(),
+                1e-3f * (1.0f + slide.norm()));
     }
     // Every vertex of the pose is in its panel.
     for (const Eigen::Vector3f& v : p.scene.meshes[0].positions) {

@@ -1,8 +1,7 @@
 #include "io/exr.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 
 #include "test_paths.h"
@@ -48,10 +47,8 @@ TEST(Exr, ChannelsPixelsAndMetadataRoundTrip) {
     ASSERT_NE(b, nullptr) << a.name;
     EXPECT_EQ(b->half, a.half) << a.name;
     for (size_t p = 0; p < a.values.size(); ++p) {
-      if (a.half)
-        EXPECT_NEAR(b->values[p], a.values[p], 1e-3 * std::max(1.0f, a.values[p])) << a.name << p;
-      else
-        EXPECT_EQ(b->values[p], a.values[p]) << a.name << p;  // float channels are exact, inf included
+      if (a.half) EXPECT_NEAR(b->values[p], a.values[p], 1e-3 * std::max(1.0f, a.values[p])) << a.name << p;
+      else EXPECT_EQ(b->values[p], a.values[p]) << a.name << p;  // float channels are exact, inf included
     }
   }
   EXPECT_EQ(meta(read, "Software"), "synopsis " SYNOPSIS_VERSION);

@@ -1,9 +1,8 @@
 #include "io/frame_file.h"
 
 #include <OpenImageIO/imageio.h>
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 
 #include "io/exr.h"

@@ -1,10 +1,9 @@
 #include "io/npy.h"
 
-#include <gtest/gtest.h>
-
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -77,7 +76,8 @@ TEST(Npy, EmptyMatrixRoundTrips) {
 
 TEST(Npy, ReadsFortranOrderAndOtherSpacing) {
   const fs::path path = testing::scratch_dir("npy_fortran") / "f.npy";
-  write_file_atomically(path, npy_file("{\"shape\":(2,3,),\"fortran_order\":True,\"descr\":\"<f4\"}", float_bytes({1, 2, 3, 4, 5, 6})));
+  write_file_atomically(
+      path, npy_file("{\"shape\":(2,3,),\"fortran_order\":True,\"descr\":\"<f4\"}", float_bytes({1, 2, 3, 4, 5, 6})));
   const Eigen::MatrixXf m = read_npy(path);
   ASSERT_EQ(m.rows(), 2);
   ASSERT_EQ(m.cols(), 3);
@@ -109,7 +109,8 @@ TEST(Npy, MalformedFilesAreInputErrors) {
   expect_rejected("rank", npy_file("{'descr': '<f4', 'fortran_order': False, 'shape': (2,), }", data), "2-D");
   expect_rejected("short_data", npy_file(good, float_bytes({1})), "expected 8 bytes");
   expect_rejected("long_data", npy_file(good, float_bytes({1, 2, 3})), "expected 8 bytes");
-  expect_rejected("garbage", npy_file("{'descr': '<f4', 'fortran_order': Maybe, 'shape': (1, 2), }", data), "True or False");
+  expect_rejected("garbage", npy_file("{'descr': '<f4', 'fortran_order': Maybe, 'shape': (1, 2), }", data),
+                  "True or False");
   expect_rejected("missing_key", npy_file("{'descr': '<f4', 'shape': (1, 2), }", data), "lacks");
   expect_rejected("version", std::string("\x93NUMPY\x07\x00\x00\x00", 10), "version 7.0");
   EXPECT_THROW(read_npy(testing::scratch_dir("npy_missing") / "none.npy"), InputError);

@@ -1,11 +1,10 @@
 #include "io/obj_export.h"
 
-#include <gtest/gtest.h>
-#include <tiny_obj_loader.h>
-
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <string>
+#include <tiny_obj_loader.h>
 #include <vector>
 
 #include "test_paths.h"

@@ -1,10 +1,9 @@
 #include "io/page_file.h"
 
 #include <OpenImageIO/imageio.h>
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 #include <string>
 #include <vector>
@@ -159,7 +158,8 @@ TEST(PageCompose, BorderCoversTheRectEdgeOnlyAndLeavesTheAovs) {
   page.panels[0].border_colour = Eigen::Vector3f(1, 0, 0);
   const Frame framed = compose_page(page);
   // Centred on the edge, 2 pixels wide: one pixel row outside the rect and one inside, pure red.
-  for (const auto& [x, y] : std::vector<std::pair<int, int>>{{3, 6}, {4, 6}, {15, 6}, {16, 6}, {9, 2}, {9, 3}, {9, 10}, {9, 11}}) {
+  for (const auto& [x, y] :
+       std::vector<std::pair<int, int>>{{3, 6}, {4, 6}, {15, 6}, {16, 6}, {9, 2}, {9, 3}, {9, 10}, {9, 11}}) {
     SCOPED_TRACE(::testing::Message() << "pixel " << x << ", " << y);
     const float* p = &framed.rgba[4 * framed.index(x, y)];
     EXPECT_EQ(std::vector<float>(p, p + 4), (std::vector<float>{1, 0, 0, 1}));
@@ -453,7 +453,8 @@ TEST(PageFile, OtherExtensionsAreInputErrorsAndWriteNothing) {
     write_page(dir / "p.jpg", full_page(), {});
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "p.jpg").string() + ": expected an output file ending in .png, .exr, .pdf or .svg");
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "p.jpg").string() + ": expected an output file ending in .png, .exr, .pdf or .svg");
   }
   EXPECT_TRUE(fs::is_empty(dir));
 }

@@ -2,11 +2,10 @@
 
 #include <OpenImageIO/imageio.h>
 #include <cairo/cairo.h>  // png.h takes cairo surfaces; libsynopsis_io brings the library
-#include <gtest/gtest.h>
-
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -32,8 +31,12 @@ ReadBack read_back(const fs::path& path) {
   auto in = OIIO::ImageInput::open(path.string(), &config);
   if (!in) throw std::runtime_error("cannot read " + path.string());
   const OIIO::ImageSpec& spec = in->spec();
-  ReadBack r{spec.width, spec.height, spec.nchannels, spec.get_string_attribute("Software"),
-             spec.get_string_attribute("ImageDescription"), {}};
+  ReadBack r{spec.width,
+             spec.height,
+             spec.nchannels,
+             spec.get_string_attribute("Software"),
+             spec.get_string_attribute("ImageDescription"),
+             {}};
   r.pixels.resize(static_cast<size_t>(r.width) * r.height * r.channels);
   EXPECT_TRUE(in->read_image(0, 0, 0, r.channels, OIIO::TypeDesc::UINT8, r.pixels.data()));
   return r;

@@ -1,8 +1,7 @@
 #include "io/srgb8.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <vector>
 
 namespace synopsis {

@@ -1,11 +1,10 @@
 #include "motion/asf_amc.h"
 
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include <cstdio>
-#include <algorithm>
-#include <fstream>
 #include <map>
 #include <numbers>
 
@@ -132,8 +131,8 @@ void expect_near(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected)
 }
 
 void expect_near(const Eigen::Quaterniond& actual, const Eigen::Quaterniond& expected) {
-  EXPECT_LT(actual.angularDistance(expected), 1e-12) << actual.coeffs().transpose() << " vs "
-                                                     << expected.coeffs().transpose();
+  EXPECT_LT(actual.angularDistance(expected), 1e-12)
+      << actual.coeffs().transpose() << " vs " << expected.coeffs().transpose();
 }
 
 TEST(AsfAmc, BonesBecomeJointsAtTheirStartDepthFirst) {
@@ -141,7 +140,7 @@ TEST(AsfAmc, BonesBecomeJointsAtTheirStartDepthFirst) {
   const Skeleton& s = data.skeleton;
   EXPECT_EQ(s.names, (std::vector<std::string>{"root", "hip", "thigh", "spine"}));
   EXPECT_EQ(s.parents, (std::vector<int>{-1, 0, 1, 0}));
-  expect_near(s.offsets[1], Eigen::Vector3d::Zero());  // the root has no length
+  expect_near(s.offsets[1], Eigen::Vector3d::Zero());   // the root has no length
   expect_near(s.offsets[2], Eigen::Vector3d(2, 0, 0));  // hip's direction * length
   ASSERT_EQ(s.end_sites.size(), 2u);                    // the leaves: thigh and spine
   EXPECT_EQ(s.end_sites[0].joint, 2);
@@ -162,9 +161,9 @@ TEST(AsfAmc, RotationIsDofsConjugatedByTheBoneAxis) {
 
   const WorldPose f1 = forward_kinematics(data.skeleton, data.motion, 0);
   expect_near(f1.positions[0], Eigen::Vector3d(1, 2, 3));
-  expect_near(f1.positions[2], Eigen::Vector3d(1, 4, 3));    // root turned 90° about z: hip points +y
-  expect_near(f1.end_sites[0], Eigen::Vector3d(1, 7, 3));    // Rz(90) Ry(90) (0 0 3)
-  expect_near(f1.end_sites[1], Eigen::Vector3d(0, 2, 3));    // Rz(90) (0 1 0)
+  expect_near(f1.positions[2], Eigen::Vector3d(1, 4, 3));  // root turned 90° about z: hip points +y
+  expect_near(f1.end_sites[0], Eigen::Vector3d(1, 7, 3));  // Rz(90) Ry(90) (0 0 3)
+  expect_near(f1.end_sites[1], Eigen::Vector3d(0, 2, 3));  // Rz(90) (0 1 0)
   const WorldPose f2 = forward_kinematics(data.skeleton, data.motion, 1);
   expect_near(f2.end_sites[0], Eigen::Vector3d(3, 2, 7));
   expect_near(f2.end_sites[1], Eigen::Vector3d(1, 2 + std::cos(30 * kDeg), 4 + std::sin(30 * kDeg)));
@@ -193,7 +192,8 @@ TEST(AsfAmc, RootChannelsFollowItsOrderAndAddToItsPosition) {
   const std::string amc = replaced(kAmc, "root 1 2 3 0 0 90", "root 90 1 90 2 0 3");
   const AsfAmcData data = parse_asf_amc(asf, "t.asf", amc, "t.amc");
   expect_near(data.motion.translation(0, 0), Eigen::Vector3d(11, 22, 33));
-  expect_near(data.motion.rotation(0, 0), rotation(90, Eigen::Vector3d::UnitY()) * rotation(90, Eigen::Vector3d::UnitX()));
+  expect_near(data.motion.rotation(0, 0),
+              rotation(90, Eigen::Vector3d::UnitY()) * rotation(90, Eigen::Vector3d::UnitX()));
   expect_near(data.skeleton.offsets[0], Eigen::Vector3d(10, 20, 30));
 }
 
@@ -208,7 +208,8 @@ TEST(AsfAmc, ScaleMultipliesEveryLength) {
 }
 
 TEST(AsfAmc, AngleUnits) {
-  const std::string asf = replaced(replaced(kAsf, "angle deg", "angle rad"), "axis 0 0 90 XYZ", "axis 0 0 1.5707963267948966 XYZ");
+  const std::string asf =
+      replaced(replaced(kAsf, "angle deg", "angle rad"), "axis 0 0 90 XYZ", "axis 0 0 1.5707963267948966 XYZ");
   // The AMC header's unit wins over the ASF's...
   expect_near(parse_asf_amc(asf, "t.asf", kAmc, "t.amc").motion.rotation(0, 2), rotation(90, Eigen::Vector3d::UnitY()));
   // ...which applies when the AMC does not say.
@@ -264,18 +265,20 @@ TEST(AsfAmc, DeepChain) {
 
   const std::string too_deep = many_bones_asf(bones + 1, true);
   EXPECT_EQ(error_of(too_deep, "1\n"), "t.asf:" + std::to_string(line_of(too_deep, ":hierarchy") + 1) + ": bone 'bone" +
-                                            std::to_string(bones + 1) + "' is " + std::to_string(bones + 1) +
-                                            " levels below the root: the limit is " + std::to_string(bones) +
-                                            " (SYNOPSIS_MAX_DEPTH raises it)");
+                                           std::to_string(bones + 1) + "' is " + std::to_string(bones + 1) +
+                                           " levels below the root: the limit is " + std::to_string(bones) +
+                                           " (SYNOPSIS_MAX_DEPTH raises it)");
 }
 
 TEST(AsfAmc, TooManyBonesAreRefusedAtTheFirstOneTooMany) {
   const int joints = int_limit(Limit::kJoints);
-  EXPECT_EQ(parse_asf_amc(many_bones_asf(joints - 1, false), "t.asf", "1\nroot 0 0 0 0 0 0\n", "t.amc").skeleton.joint_count(), joints);
+  EXPECT_EQ(parse_asf_amc(many_bones_asf(joints - 1, false), "t.asf", "1\nroot 0 0 0 0 0 0\n", "t.amc")
+                .skeleton.joint_count(),
+            joints);
   const std::string too_many = many_bones_asf(joints, false);
   EXPECT_EQ(error_of(too_many, "1\n"), at("t.asf", too_many, "begin\nname bone" + std::to_string(joints) + "\n") +
-                                            ": too many bones (with the root): the limit is " + std::to_string(joints) +
-                                            " (SYNOPSIS_MAX_JOINTS raises it)");
+                                           ": too many bones (with the root): the limit is " + std::to_string(joints) +
+                                           " (SYNOPSIS_MAX_JOINTS raises it)");
 }
 
 // An AMC's frames are counted before any is stored: an endless clip is refused up front.
@@ -286,7 +289,8 @@ TEST(AsfAmc, TooManyFramesAreRefusedBeforeReading) {
   for (std::int64_t f = 1; f <= frames; ++f) amc += std::to_string(f) + "\nroot 0 0 0 0 0 0\n";
   EXPECT_EQ(error_of(asf, amc), "t.amc: too many frames: " + std::to_string(frames) + " frames of 1024 joints are " +
                                     std::to_string(frames * 1024) + " joint poses: the limit is " +
-                                    std::to_string(limit(Limit::kJointPoses)) + " (SYNOPSIS_MAX_JOINT_POSES raises it)");
+                                    std::to_string(limit(Limit::kJointPoses)) +
+                                    " (SYNOPSIS_MAX_JOINT_POSES raises it)");
 }
 
 TEST(AsfAmc, TruncatedAsf) {
@@ -294,20 +298,25 @@ TEST(AsfAmc, TruncatedAsf) {
   EXPECT_EQ(error_of(bone, kAmc), end_of("t.asf", bone) + ": expected 'end' closing the bone begun at line " +
                                       std::to_string(line_of(kAsf, "name thigh") - 2) + ", found the end of the file");
   const std::string hierarchy = std::string(kAsf.substr(0, kAsf.rfind("  end")));
-  EXPECT_EQ(error_of(hierarchy, kAmc), end_of("t.asf", hierarchy) + ": expected 'end' closing the :hierarchy begun at line " +
-                                           std::to_string(line_of(kAsf, "root hip") - 1) + ", found the end of the file");
+  EXPECT_EQ(error_of(hierarchy, kAmc),
+            end_of("t.asf", hierarchy) + ": expected 'end' closing the :hierarchy begun at line " +
+                std::to_string(line_of(kAsf, "root hip") - 1) + ", found the end of the file");
   const std::string limits = std::string(kAsf.substr(0, kAsf.find("70.0)\n  end")));
-  EXPECT_EQ(error_of(limits, kAmc), end_of("t.asf", limits) + ": expected ')' closing the limit interval, found the end of the file");
+  EXPECT_EQ(error_of(limits, kAmc),
+            end_of("t.asf", limits) + ": expected ')' closing the limit interval, found the end of the file");
   EXPECT_EQ(error_of("", kAmc), "t.asf:1:1: expected a :root section, found the end of the file");
 }
 
 TEST(AsfAmc, TruncatedAmc) {
   const std::string lines = std::string(kAmc.substr(0, kAmc.rfind("spine")));
-  EXPECT_EQ(error_of(kAsf, lines), end_of("t.amc", lines) + ": expected a line for bone 'spine' in frame 2, found the end of the file");
+  EXPECT_EQ(error_of(kAsf, lines),
+            end_of("t.amc", lines) + ": expected a line for bone 'spine' in frame 2, found the end of the file");
   const std::string mid_line = std::string(kAmc.substr(0, kAmc.rfind(" 0\nspine")));
-  EXPECT_EQ(error_of(kAsf, mid_line), at("t.amc", mid_line, "thigh", true) + ": expected 3 values for bone 'thigh' (rx ry rz), found 2");
+  EXPECT_EQ(error_of(kAsf, mid_line),
+            at("t.amc", mid_line, "thigh", true) + ": expected 3 values for bone 'thigh' (rx ry rz), found 2");
   const std::string frame = replaced(kAmc, "thigh 90 0 0\n", "");
-  EXPECT_EQ(error_of(kAsf, frame), at("t.amc", frame, "2\n") + ": expected a line for bone 'thigh' in frame 1, found '2'");
+  EXPECT_EQ(error_of(kAsf, frame),
+            at("t.amc", frame, "2\n") + ": expected a line for bone 'thigh' in frame 1, found '2'");
   const std::string header_only = std::string(kAmc.substr(0, kAmc.find("1\n")));
   EXPECT_EQ(error_of(kAsf, header_only), "t.amc:4:1: expected frame number 1, found the end of the file");
   EXPECT_EQ(error_of(kAsf, ""), "t.amc:1:1: expected frame number 1, found the end of the file");
@@ -321,10 +330,14 @@ TEST(AsfAmc, AmcLineErrors) {
       {"spine 0\n", "neck 0\n", "neck", "unknown bone 'neck': expected a bone of t.asf or a frame number"},
       {"thigh 90 0 0", "thigh 90 0 0 5", "5\n", "expected 3 values for bone 'thigh' (rx ry rz), found more: '5'"},
       {"thigh 90 0 0", "thigh 90", "thigh", "expected 3 values for bone 'thigh' (rx ry rz), found 1"},
-      {"thigh 90 0 0", "thigh 90 abc 0", "abc", "expected thigh ry (a finite number of magnitude at most 1e6), found 'abc'"},
-      {"thigh 90 0 0", "thigh 90 nan 0", "nan", "expected thigh ry (a finite number of magnitude at most 1e6), found 'nan'"},
-      {"thigh 90 0 0", "thigh 90 0 -inf", "-inf", "expected thigh rz (a finite number of magnitude at most 1e6), found '-inf'"},
-      {"thigh 90 0 0", "thigh 1e400 0 0", "1e400", "expected thigh rx (a finite number of magnitude at most 1e6), found '1e400'"},
+      {"thigh 90 0 0", "thigh 90 abc 0", "abc",
+       "expected thigh ry (a finite number of magnitude at most 1e6), found 'abc'"},
+      {"thigh 90 0 0", "thigh 90 nan 0", "nan",
+       "expected thigh ry (a finite number of magnitude at most 1e6), found 'nan'"},
+      {"thigh 90 0 0", "thigh 90 0 -inf", "-inf",
+       "expected thigh rz (a finite number of magnitude at most 1e6), found '-inf'"},
+      {"thigh 90 0 0", "thigh 1e400 0 0", "1e400",
+       "expected thigh rx (a finite number of magnitude at most 1e6), found '1e400'"},
       {"root 1 2 3", "root 1e9 2 3", "1e9", "expected root tx (a finite number of magnitude at most 1e6), found '1e9'"},
       {"spine 0\n", "spine 0\nspine 0\n", "spine 0\n2", "bone 'spine' appears twice in frame 1"},
       {"\n1\n", "\n0\n", "0\n", "expected frame number 1, found '0'"},
@@ -349,10 +362,12 @@ TEST(AsfAmc, AsfErrors) {
       {"name spine", "name root", "root\n     direction", "the bone name 'root' is reserved for the root"},
       {"length 3", "length 1e300", "1e300", "expected the bone length of magnitude at most 1e6, found '1e300'"},
       {"length 3", "length -3", "-3", "expected a bone length >= 0, found '-3'"},
-      {"direction 0 0 1", "direction 0 0 nan", "nan", "expected the z of the bone direction (a finite number), found 'nan'"},
+      {"direction 0 0 1", "direction 0 0 nan", "nan",
+       "expected the z of the bone direction (a finite number), found 'nan'"},
       {"     length 1\n", "", "end\n:hierarchy",
        "expected 'length' in the bone begun at line " + std::to_string(line_of(kAsf, "name spine") - 2)},
-      {"dof rx ry rz", "dof rx l", "l\n    limits", "dof 'l' (bone stretching) is not supported; expected rx, ry, rz, tx, ty or tz"},
+      {"dof rx ry rz", "dof rx l", "l\n    limits",
+       "dof 'l' (bone stretching) is not supported; expected rx, ry, rz, tx, ty or tz"},
       {"dof rx ry rz", "dof rx rw", "rw", "expected a dof rx, ry, rz, tx, ty or tz, found 'rw'"},
       {"dof rx ry rz", "dof rx ry rx", "rx\n", "dof 'rx' is listed twice"},
       {"axis 0 0 90 XYZ", "axis 0 0 90 XXY", "XXY", "expected a rotation order of X, Y and Z like XYZ, found 'XXY'"},
@@ -377,14 +392,16 @@ TEST(AsfAmc, AsfErrors) {
 TEST(AsfAmc, EveryBoneMustHangFromTheRoot) {
   const long line = line_of(kAsf, ":hierarchy") + 1;
   const std::string orphan = replaced(kAsf, "root hip spine", "root spine");
-  EXPECT_EQ(error_of(orphan, kAmc),
-            "t.asf:" + std::to_string(line) + ": bone 'hip' is not connected to the root: it has no parent in :hierarchy");
+  EXPECT_EQ(error_of(orphan, kAmc), "t.asf:" + std::to_string(line) +
+                                        ": bone 'hip' is not connected to the root: it has no parent in :hierarchy");
   const std::string cycle = replaced(orphan, "hip thigh", "hip thigh\n    thigh hip");
   EXPECT_EQ(error_of(cycle, kAmc),
-            "t.asf:" + std::to_string(line) + ": bone 'hip' is not connected to the root: its ancestors form a cycle in :hierarchy");
+            "t.asf:" + std::to_string(line) +
+                ": bone 'hip' is not connected to the root: its ancestors form a cycle in :hierarchy");
   const std::string ancestor = replaced(orphan, "hip thigh", "thigh hip");
-  EXPECT_EQ(error_of(ancestor, kAmc), "t.asf:" + std::to_string(line) +
-                                          ": bone 'hip' is not connected to the root: its ancestor 'thigh' has no parent in :hierarchy");
+  EXPECT_EQ(error_of(ancestor, kAmc),
+            "t.asf:" + std::to_string(line) +
+                ": bone 'hip' is not connected to the root: its ancestor 'thigh' has no parent in :hierarchy");
   const std::string no_hierarchy = std::string(kAsf.substr(0, kAsf.find(":hierarchy")));
   EXPECT_EQ(error_of(no_hierarchy, kAmc),
             "t.asf: bone 'hip' is not connected to the root: it has no parent (there is no :hierarchy section)");
@@ -395,7 +412,10 @@ TEST(AsfAmc, UnreadableFiles) {
   const std::string empty = (dir / "empty.asf").string(), binary = (dir / "binary.asf").string();
   const std::string amc = (dir / "t.amc").string();
   std::ofstream(empty) << "  \n";
-  std::ofstream(binary, std::ios::binary) << std::string("\x7f" "ELF\x02\x01\x01\x00\x00", 9);
+  std::ofstream(binary, std::ios::binary) << std::string(
+      "\x7f"
+      "ELF\x02\x01\x01\x00\x00",
+      9);
   std::ofstream(amc) << kAmc;
   const auto read_error = [&](const std::string& asf) -> std::string {
     try {
@@ -418,8 +438,8 @@ TEST(AsfAmc, UnreadableFiles) {
 class AsfAmcVsBvh : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    asf_ = new AsfAmcData(read_asf_amc(testing::test_mocap("cmu_131.asf"),
-                                       testing::test_mocap("cmu_131_04_start_hop_stop.amc")));
+    asf_ = new AsfAmcData(
+        read_asf_amc(testing::test_mocap("cmu_131.asf"), testing::test_mocap("cmu_131_04_start_hop_stop.amc")));
     bvh_ = new BvhData(read_bvh(testing::test_mocap("cmu_131_04_start_hop_stop.bvh")));
   }
   static void TearDownTestSuite() {
@@ -427,25 +447,44 @@ class AsfAmcVsBvh : public ::testing::Test {
     delete bvh_;
   }
   // The BVH joint that carries each ASF bone's rotation and sits at the bone's start.
-  static inline const std::map<std::string, std::string> kBvhName = {
-      {"root", "Hips"},           {"lhipjoint", "LHipJoint"},    {"lfemur", "LeftUpLeg"},
-      {"ltibia", "LeftLeg"},      {"lfoot", "LeftFoot"},         {"ltoes", "LeftToeBase"},
-      {"rhipjoint", "RHipJoint"}, {"rfemur", "RightUpLeg"},      {"rtibia", "RightLeg"},
-      {"rfoot", "RightFoot"},     {"rtoes", "RightToeBase"},     {"lowerback", "LowerBack"},
-      {"upperback", "Spine"},     {"thorax", "Spine1"},          {"lowerneck", "Neck"},
-      {"upperneck", "Neck1"},     {"head", "Head"},              {"lclavicle", "LeftShoulder"},
-      {"lhumerus", "LeftArm"},    {"lradius", "LeftForeArm"},    {"lwrist", "LeftHand"},
-      {"lhand", "LeftFingerBase"}, {"lfingers", "LeftHandIndex1"}, {"lthumb", "LThumb"},
-      {"rclavicle", "RightShoulder"}, {"rhumerus", "RightArm"},  {"rradius", "RightForeArm"},
-      {"rwrist", "RightHand"},    {"rhand", "RightFingerBase"},  {"rfingers", "RightHandIndex1"},
-      {"rthumb", "RThumb"}};
-  static inline const std::vector<std::string> kLowerBody = {
-      "root", "lhipjoint", "lfemur", "ltibia", "lfoot", "ltoes", "rhipjoint", "rfemur",
-      "rtibia", "rfoot", "rtoes", "lowerback", "upperback", "thorax"};
+  static inline const std::map<std::string, std::string> kBvhName = {{"root", "Hips"},
+                                                                     {"lhipjoint", "LHipJoint"},
+                                                                     {"lfemur", "LeftUpLeg"},
+                                                                     {"ltibia", "LeftLeg"},
+                                                                     {"lfoot", "LeftFoot"},
+                                                                     {"ltoes", "LeftToeBase"},
+                                                                     {"rhipjoint", "RHipJoint"},
+                                                                     {"rfemur", "RightUpLeg"},
+                                                                     {"rtibia", "RightLeg"},
+                                                                     {"rfoot", "RightFoot"},
+                                                                     {"rtoes", "RightToeBase"},
+                                                                     {"lowerback", "LowerBack"},
+                                                                     {"upperback", "Spine"},
+                                                                     {"thorax", "Spine1"},
+                                                                     {"lowerneck", "Neck"},
+                                                                     {"upperneck", "Neck1"},
+                                                                     {"head", "Head"},
+                                                                     {"lclavicle", "LeftShoulder"},
+                                                                     {"lhumerus", "LeftArm"},
+                                                                     {"lradius", "LeftForeArm"},
+                                                                     {"lwrist", "LeftHand"},
+                                                                     {"lhand", "LeftFingerBase"},
+                                                                     {"lfingers", "LeftHandIndex1"},
+                                                                     {"lthumb", "LThumb"},
+                                                                     {"rclavicle", "RightShoulder"},
+                                                                     {"rhumerus", "RightArm"},
+                                                                     {"rradius", "RightForeArm"},
+                                                                     {"rwrist", "RightHand"},
+                                                                     {"rhand", "RightFingerBase"},
+                                                                     {"rfingers", "RightHandIndex1"},
+                                                                     {"rthumb", "RThumb"}};
+  static inline const std::vector<std::string> kLowerBody = {"root",  "lhipjoint", "lfemur",    "ltibia", "lfoot",
+                                                             "ltoes", "rhipjoint", "rfemur",    "rtibia", "rfoot",
+                                                             "rtoes", "lowerback", "upperback", "thorax"};
   // Below the thorax's several children, cgspeed's zero offsets drop the thorax vector.
-  static inline const std::vector<std::string> kShifted = {
-      "lowerneck", "upperneck", "head", "lclavicle", "lhumerus", "lradius", "lwrist",
-      "rclavicle", "rhumerus", "rradius", "rwrist"};
+  static inline const std::vector<std::string> kShifted = {"lowerneck", "upperneck", "head",   "lclavicle",
+                                                           "lhumerus",  "lradius",   "lwrist", "rclavicle",
+                                                           "rhumerus",  "rradius",   "rwrist"};
 
   static int bvh_joint(const std::string& bone) { return bvh_->skeleton.find(kBvhName.at(bone)); }
   static int asf_joint(const std::string& bone) { return asf_->skeleton.find(bone); }
@@ -470,8 +509,9 @@ TEST_F(AsfAmcVsBvh, LocalRotationsAgree) {
   double worst = 0.0;
   for (int f = 0; f < asf_->motion.frame_count; ++f)
     for (const auto& [bone, name] : kBvhName)
-      worst = std::max(worst, asf_->motion.rotation(f, asf_joint(bone))
-                                  .angularDistance(bvh_->motion.rotation(f + 1, bvh_joint(bone))));
+      worst = std::max(
+          worst,
+          asf_->motion.rotation(f, asf_joint(bone)).angularDistance(bvh_->motion.rotation(f + 1, bvh_joint(bone))));
   std::printf("max local rotation difference ASF/AMC vs BVH, all joints, all frames: %.3g deg\n", worst / kDeg);
   EXPECT_LT(worst / kDeg, 1e-3);
 }

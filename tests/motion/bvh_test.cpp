@@ -1,10 +1,9 @@
 #include "motion/bvh.h"
 
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <fstream>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include <numbers>
 
@@ -325,13 +324,15 @@ TEST(BvhErrors, TooDeepIsRefusedWithoutRecursion) {
                                                 std::to_string(depth) + " (SYNOPSIS_MAX_DEPTH raises it)");
   const BvhData deepest = parse_bvh(chain_bvh(depth + 1), "t.bvh");
   ASSERT_EQ(deepest.skeleton.joint_count(), depth + 1);
-  expect_near(forward_kinematics(deepest.skeleton, deepest.motion, 0).positions.back(), {0, static_cast<double>(depth), 0});
+  expect_near(forward_kinematics(deepest.skeleton, deepest.motion, 0).positions.back(),
+              {0, static_cast<double>(depth), 0});
 }
 
 // A root with `children` joints below it, one channel each, one frame of zeros.
 std::string fan_bvh(int children) {
   std::string text = "HIERARCHY\nROOT j0\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n";
-  for (int j = 1; j <= children; ++j) text += "JOINT j" + std::to_string(j) + "\n{\nOFFSET 0 1 0\nCHANNELS 1 Xrotation\n}\n";
+  for (int j = 1; j <= children; ++j)
+    text += "JOINT j" + std::to_string(j) + "\n{\nOFFSET 0 1 0\nCHANNELS 1 Xrotation\n}\n";
   text += "}\nMOTION\nFrames: 1\nFrame Time: 1\n";
   for (int j = 0; j <= children; ++j) text += "0 ";
   return text + "\n";
@@ -395,8 +396,7 @@ TEST(BvhRealFile, EveryDevelopmentClipLoads) {
     EXPECT_EQ(data.skeleton.joint_count(), 31) << name;
     EXPECT_EQ(data.motion.frame_count, frames) << name;
   }
-  EXPECT_EQ(read_bvh(testing::test_mocap("cmu_01_03_playground_climb_hang_swing.bvh")).skeleton.names[22],
-            "LFingers");
+  EXPECT_EQ(read_bvh(testing::test_mocap("cmu_01_03_playground_climb_hang_swing.bvh")).skeleton.names[22], "LFingers");
 }
 
 // World positions from three.js's BVHLoader (tests/data/reference/threejs_bvh_positions.mjs), an

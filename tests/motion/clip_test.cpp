@@ -1,10 +1,9 @@
 #include "motion/clip.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <gtest/gtest.h>
 
 #include "test_paths.h"
 #include "util/error.h"
@@ -100,13 +99,17 @@ TEST(Clip, FindAsfFailsWithoutAnUnambiguousSkeleton) {
   const std::string amc = (dir / "cmu_02_01.amc").string();
   fs::create_directory(dir / "decoy.asf");  // a folder, not a skeleton
   EXPECT_EQ(error_of([&] { find_asf_for(amc); }),
-            amc + ": no skeleton .asf found beside it (looked for cmu_02_01.asf, cmu_02.asf, cmu.asf, then for the only "
-                  ".asf in " + dir.string() + ", found 0); give one with --asf FILE");
+            amc +
+                ": no skeleton .asf found beside it (looked for cmu_02_01.asf, cmu_02.asf, cmu.asf, then for the only "
+                ".asf in " +
+                dir.string() + ", found 0); give one with --asf FILE");
   write(dir / "a.asf", kAsf);
   write(dir / "b.asf", kAsf);
   EXPECT_EQ(error_of([&] { find_asf_for(amc); }),
-            amc + ": no skeleton .asf found beside it (looked for cmu_02_01.asf, cmu_02.asf, cmu.asf, then for the only "
-                  ".asf in " + dir.string() + ", found 2); give one with --asf FILE");
+            amc +
+                ": no skeleton .asf found beside it (looked for cmu_02_01.asf, cmu_02.asf, cmu.asf, then for the only "
+                ".asf in " +
+                dir.string() + ", found 2); give one with --asf FILE");
 }
 
 TEST(Clip, LoadsAmcWithTheAsfBesideIt) {
@@ -169,8 +172,10 @@ TEST(Clip, Errors) {
   EXPECT_EQ(error_of([&] { load_clip(missing); }), missing + ": no such file");
   const std::string lonely = write(dir / "lonely_01.amc", kAmc).string();
   EXPECT_EQ(error_of([&] { load_clip(lonely); }),
-            lonely + ": no skeleton .asf found beside it (looked for lonely_01.asf, lonely.asf, then for the only .asf "
-                     "in " + dir.string() + ", found 0); give one with --asf FILE");
+            lonely +
+                ": no skeleton .asf found beside it (looked for lonely_01.asf, lonely.asf, then for the only .asf "
+                "in " +
+                dir.string() + ", found 0); give one with --asf FILE");
 }
 
 }  // namespace

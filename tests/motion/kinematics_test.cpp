@@ -1,7 +1,6 @@
 #include "motion/kinematics.h"
 
 #include <gtest/gtest.h>
-
 #include <numbers>
 
 #include "util/error.h"

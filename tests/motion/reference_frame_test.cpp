@@ -1,9 +1,8 @@
 #include "motion/reference_frame.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
+#include <gtest/gtest.h>
 #include <random>
 
 #include "motion/bvh.h"

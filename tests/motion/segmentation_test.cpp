@@ -1,10 +1,9 @@
 #include "motion/segmentation.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <gtest/gtest.h>
 #include <limits>
 #include <string>
 #include <vector>
@@ -134,7 +133,8 @@ TEST(Segmentation, AnLShapedPathIsCutAtTheCorner) {
 }
 
 TEST(Segmentation, AStraightPathIsOneSegment) {
-  const Clip clip = path_clip([](double t) { return Vector2d(Vector2d(1.4 * t, 0) + sway(t, Vector2d::UnitX())); }, 15.0);
+  const Clip clip =
+      path_clip([](double t) { return Vector2d(Vector2d(1.4 * t, 0) + sway(t, Vector2d::UnitX())); }, 15.0);
   SegmentationDetails d;
   const std::vector<ClipSegment> s = segment_clip(clip, {}, &d);
   ASSERT_EQ(s.size(), 1u);
@@ -161,7 +161,8 @@ TEST(Segmentation, ForwardStopBackwardIsCutAtTheStop) {
 TEST(Segmentation, APathThatStaysInPlaceIsOneSegment) {
   // Small circles of 15 cm and back and forth swaying, 20 s: it turns all the time, going nowhere.
   const Clip clip = path_clip(
-      [](double t) { return Vector2d(0.15 * std::cos(kPi * t) + 0.1 * std::sin(3 * t), 0.15 * std::sin(kPi * t)); }, 20.0);
+      [](double t) { return Vector2d(0.15 * std::cos(kPi * t) + 0.1 * std::sin(3 * t), 0.15 * std::sin(kPi * t)); },
+      20.0);
   SegmentationDetails d;
   const std::vector<ClipSegment> s = segment_clip(clip, {}, &d);
   ASSERT_EQ(s.size(), 1u);
@@ -221,8 +222,9 @@ TEST(Segmentation, MinSecondsIsRespectedAndMaxSegmentsCaps) {
 }
 
 TEST(Segmentation, RealClipsThatGoStraightOrStayInPlaceAreOnePanel) {
-  for (const char* name : {"cmu_02_01_walk.bvh", "cmu_49_03_jump_up_down_hop_one_foot.bvh", "cmu_55_01_dance_whirl.bvh",
-                           "cmu_93_06_lindy_hop_dance.bvh", "cmu_49_08_cartwheels.bvh", "cmu_131_04_start_hop_stop.bvh"}) {
+  for (const char* name :
+       {"cmu_02_01_walk.bvh", "cmu_49_03_jump_up_down_hop_one_foot.bvh", "cmu_55_01_dance_whirl.bvh",
+        "cmu_93_06_lindy_hop_dance.bvh", "cmu_49_08_cartwheels.bvh", "cmu_131_04_start_hop_stop.bvh"}) {
     const Clip clip = load_clip(testing::test_mocap(name));
     SegmentationDetails d;
     const std::vector<ClipSegment> s = segment_clip(clip, {}, &d);
@@ -297,7 +299,8 @@ TEST(Segmentation, ForwardJumpsThereAndBackAreCutAtTheReversals) {
 
 TEST(Segmentation, SegmentsCoverEveryFrameOnceOnEveryClip) {
   std::vector<Clip> clips = {l_shape(), forward_stop_backward(), zigzag(8), zigzag(2)};
-  for (const char* name : {"cmu_01_03_playground_climb_hang_swing.bvh", "cmu_09_12_navigate_walk_forward_backward_sideways.bvh"})
+  for (const char* name :
+       {"cmu_01_03_playground_climb_hang_swing.bvh", "cmu_09_12_navigate_walk_forward_backward_sideways.bvh"})
     clips.push_back(load_clip(testing::test_mocap(name)));
   for (const int max_segments : {1, 2, 4, 10})
     for (const double min_seconds : {0.5, 2.0, 5.0})
@@ -307,7 +310,8 @@ TEST(Segmentation, SegmentsCoverEveryFrameOnceOnEveryClip) {
         o.min_seconds = min_seconds;
         o.min_travel_heights = 0;  // let the dances and climbs be cut too
         const std::vector<ClipSegment> s = segment_clip(clip, o);
-        expect_valid(clip, s, o, clip.path + " max " + std::to_string(max_segments) + " min " + std::to_string(min_seconds));
+        expect_valid(clip, s, o,
+                     clip.path + " max " + std::to_string(max_segments) + " min " + std::to_string(min_seconds));
         if (clip.motion.duration() < 2 * min_seconds) {
           EXPECT_EQ(s.size(), 1u) << clip.path;
         }

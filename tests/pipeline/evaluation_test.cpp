@@ -1,8 +1,7 @@
 #include "pipeline/evaluation.h"
 
-#include <gtest/gtest.h>
-
 #include <fstream>
+#include <gtest/gtest.h>
 
 #include "test_paths.h"
 #include "util/error.h"
@@ -49,9 +48,10 @@ TEST(Annotations, ResolvesClipPathsAgainstTheFile) {
 
 TEST(Annotations, RejectsMalformedFiles) {
   const auto dir = testing::scratch_dir("annotations_bad");
-  for (const std::string text : {"{", "[]", R"({"clips": []})", R"({"clips": [{"clip": "x.bvh"}]})",
-                                 R"({"clips": [{"clip": "x.bvh", "moments": [{"frame": -1}]}]})",
-                                 R"({"clips": [{"clip": "x.bvh", "moments": []}]})", R"({"tolerance": 0, "clips": []})"}) {
+  for (const std::string text :
+       {"{", "[]", R"({"clips": []})", R"({"clips": [{"clip": "x.bvh"}]})",
+        R"({"clips": [{"clip": "x.bvh", "moments": [{"frame": -1}]}]})",
+        R"({"clips": [{"clip": "x.bvh", "moments": []}]})", R"({"tolerance": 0, "clips": []})"}) {
     std::ofstream(dir / "bad.json") << text;
     EXPECT_THROW(read_annotations((dir / "bad.json").string()), InputError) << text;
   }

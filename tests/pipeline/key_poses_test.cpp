@@ -1,8 +1,7 @@
 #include "pipeline/key_poses.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
+#include <gtest/gtest.h>
 #include <set>
 
 #include "test_paths.h"
@@ -105,7 +104,8 @@ TEST(FindKeyPoses, SettingsAMethodDoesNotUseAreRefused) {
   for (const KeyPoseMethod m : all_key_pose_methods()) {
     const std::string name = key_pose_method_name(m);
     SCOPED_TRACE(name);
-    const bool reduces = m == KeyPoseMethod::kRmds || m == KeyPoseMethod::kMds || m == KeyPoseMethod::kClassical || m == KeyPoseMethod::kPca;
+    const bool reduces = m == KeyPoseMethod::kRmds || m == KeyPoseMethod::kMds || m == KeyPoseMethod::kClassical ||
+                         m == KeyPoseMethod::kPca;
     const bool matrices = reduces && m != KeyPoseMethod::kPca;
     const bool paper = m != KeyPoseMethod::kUniform && m != KeyPoseMethod::kSimplify && m != KeyPoseMethod::kKmedoids;
     KeyPoseOptions dims = poses(3, m);
@@ -126,11 +126,13 @@ TEST(FindKeyPoses, SettingsAMethodDoesNotUseAreRefused) {
   }
   KeyPoseOptions uniform = poses(3, KeyPoseMethod::kUniform);
   uniform.embedding.dims = 4;
-  EXPECT_EQ(refusal(uniform), "method 'uniform' reduces no dimensions, so dims does not apply; it is for rmds, mds, classical or pca");
+  EXPECT_EQ(refusal(uniform),
+            "method 'uniform' reduces no dimensions, so dims does not apply; it is for rmds, mds, classical or pca");
   KeyPoseOptions kmedoids = poses(3, KeyPoseMethod::kKmedoids);
   kmedoids.prior_frames = {120};
   EXPECT_EQ(refusal(kmedoids),
-            "method 'kmedoids' is a baseline without the paper's selection (Eq. 6-8), so priors does not apply; it is for rmds, mds, classical, pca or raw");
+            "method 'kmedoids' is a baseline without the paper's selection (Eq. 6-8), so priors does not apply; it is "
+            "for rmds, mds, classical, pca or raw");
 }
 
 }  // namespace

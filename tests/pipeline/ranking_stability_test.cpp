@@ -5,9 +5,8 @@
 // in 12 (stress 0.18-0.20 against 0.147-0.168) and then share only 0-4 of the 10 picks; the 4
 // that reach the classical start's minimum (stress within 1%) share 7-9 of 10. No random start
 // ever beat the classical one, which is why SMACOF starts there (embedding.h).
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 #include "pipeline/key_poses.h"
 #include "test_paths.h"
@@ -31,7 +30,8 @@ int shared_picks(const KeyPoseResult& a, const KeyPoseResult& b, int tolerance) 
 
 TEST(RankingStability, RestartsThatReachTheSameMinimumPickTheSamePoses) {
   int same_minimum = 0;
-  for (const char* name : {"cmu_131_04_start_hop_stop.bvh", "cmu_49_03_jump_up_down_hop_one_foot.bvh", "cmu_02_01_walk.bvh"}) {
+  for (const char* name :
+       {"cmu_131_04_start_hop_stop.bvh", "cmu_49_03_jump_up_down_hop_one_foot.bvh", "cmu_02_01_walk.bvh"}) {
     const Clip clip = load_clip(testing::test_mocap(name));
     KeyPoseOptions o;
     o.selection.poses = 10;

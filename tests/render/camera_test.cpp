@@ -40,7 +40,8 @@ TEST(Camera, OrthographicProjectsKnownPoints) {
 TEST(Camera, APixelSpansWhatMovesAPointByOnePixel) {
   const Camera persp = perspective_camera({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 90.0f);
   EXPECT_NEAR(pixel_size(persp, 5.0f, 100), 0.1f, 1e-6f);  // 2 x 5 x tan 45 over 100 rows
-  const ImagePoint a = project(persp, {0, 0, -5}, 200, 100), b = project(persp, {pixel_size(persp, 5.0f, 100), 0, -5}, 200, 100);
+  const ImagePoint a = project(persp, {0, 0, -5}, 200, 100),
+                   b = project(persp, {pixel_size(persp, 5.0f, 100), 0, -5}, 200, 100);
   EXPECT_NEAR(b.pixel.x() - a.pixel.x(), 1.0f, 1e-4f);
   const Camera ortho = orthographic_camera({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 4.0f);
   EXPECT_NEAR(pixel_size(ortho, 1.0f, 200), 0.02f, 1e-7f);

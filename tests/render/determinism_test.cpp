@@ -1,8 +1,7 @@
 // The same scene gives the same bytes: whatever the thread count, whichever Renderer (fresh or
 // reused after other scenes), and on scenes full of exact ties (rays through shared edges).
-#include <gtest/gtest.h>
-
 #include <cstring>
+#include <gtest/gtest.h>
 
 #include "render/renderer.h"
 #include "scenes.h"

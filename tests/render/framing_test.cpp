@@ -1,9 +1,8 @@
 #include "render/framing.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <random>
 
 #include "util/error.h"
@@ -24,7 +23,8 @@ FramingRequest walk(const Eigen::Vector3f& axis, float length, Camera::Projectio
     const Eigen::Vector3f root = (length * static_cast<float>(i) / 10.0f) * axis + Eigen::Vector3f(0.0f, 0.9f, 0.0f);
     r.trajectory.push_back(root);
     for (int k = 0; k < 200; ++k)
-      r.points.push_back(root + 0.3f * u(rng) * axis + 0.2f * u(rng) * side + Eigen::Vector3f(0.0f, 0.9f * u(rng), 0.0f));
+      r.points.push_back(root + 0.3f * u(rng) * axis + 0.2f * u(rng) * side +
+                         Eigen::Vector3f(0.0f, 0.9f * u(rng), 0.0f));
   }
   r.aspect = static_cast<float>(kW) / kH;
   r.projection = projection;
@@ -64,7 +64,8 @@ TEST(Framing, KeepsEveryPointInsideTheMarginAndTouchesIt) {
       // Tight in one direction, centred in the other.
       const bool wide = std::abs(e.x0 - border) < tol && std::abs(e.x1 - (kW - border)) < tol;
       const bool tall = std::abs(e.y0 - border) < tol && std::abs(e.y1 - (kH - border)) < tol;
-      EXPECT_TRUE(wide || tall) << "length " << length << ": x " << e.x0 << ".." << e.x1 << ", y " << e.y0 << ".." << e.y1;
+      EXPECT_TRUE(wide || tall) << "length " << length << ": x " << e.x0 << ".." << e.x1 << ", y " << e.y0 << ".."
+                                << e.y1;
       if (projection == Camera::Projection::kOrthographic) {
         EXPECT_NEAR(0.5f * (e.x0 + e.x1), 0.5f * kW, tol);
         EXPECT_NEAR(0.5f * (e.y0 + e.y1), 0.5f * kH, tol);
@@ -84,7 +85,7 @@ TEST(Framing, LooksPerpendicularToAStraightPathAndReadsLeftToRight) {
       EXPECT_LT((f.motion_axis - axis).norm(), 1e-4f);
       Eigen::Vector3f level = f.camera.forward;
       level.y() = 0.0f;
-      EXPECT_NEAR(level.normalized().dot(axis), 0.0f, 1e-5f);                               // perpendicular
+      EXPECT_NEAR(level.normalized().dot(axis), 0.0f, 1e-5f);                             // perpendicular
       EXPECT_NEAR(f.camera.forward.y(), -std::sin(12.0f * 3.14159265f / 180.0f), 1e-5f);  // 12 degrees down
       const float start = project(f.camera, r.trajectory.front(), kW, kH).pixel.x();
       const float end = project(f.camera, r.trajectory.back(), kW, kH).pixel.x();
@@ -112,7 +113,10 @@ TEST(Framing, AClipThatBarelyTravelsUsesTheFacingDirection) {
 TEST(MotionAxis, IsThePrincipalFloorAxisPointingTheWayThePathGoes) {
   // A zig-zag whose principal axis is -x with a sideways wobble in z; y (up) is ignored.
   std::vector<Eigen::Vector3f> path;
-  for (int i = 0; i < 20; ++i) path.emplace_back(-0.5f * i, 3.0f * (i % 2), (i % 2) ? 0.3f : -0.3f);
+  for (int i = 0; i < 20; ++i) {
+    const float x = static_cast<float>(i);
+    path.emplace_back(-0.5f * x, (i % 2) ? 3.0f : 0.0f, (i % 2) ? 0.3f : -0.3f);
+  }
   const MotionAxis a = motion_axis(path, Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ(), 1.0);
   EXPECT_FALSE(a.used_facing);
   EXPECT_NEAR(a.axis.x(), -1.0, 1e-3);

@@ -1,6 +1,5 @@
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 #include "render/renderer.h"
 #include "scenes.h"
@@ -37,8 +36,8 @@ TEST(Outline, InksTheSilhouetteAtTheMaterialsWidthAndLeavesTheRest) {
   // about 1 px either side.
   const int y = 30;
   EXPECT_EQ(s.alpha(plain, 18, y), 0.0f);
-  EXPECT_GT(s.alpha(inked, 19, y), 0.5f);      // outside the square, under the line
-  EXPECT_EQ(s.alpha(inked, 16, y), 0.0f);      // beyond the line
+  EXPECT_GT(s.alpha(inked, 19, y), 0.5f);  // outside the square, under the line
+  EXPECT_EQ(s.alpha(inked, 16, y), 0.0f);  // beyond the line
   EXPECT_LT(inked.rgba[4 * inked.index(20, y)], 0.35f * plain.rgba[4 * plain.index(30, y)]);  // dark ink on the edge
   for (int x = 24; x < 56; ++x)  // the inside, away from the line, is untouched
     for (int c = 0; c < 4; ++c) EXPECT_EQ(inked.rgba[4 * inked.index(x, y) + c], plain.rgba[4 * plain.index(x, y) + c]);

@@ -3,9 +3,8 @@
 // checked against closed forms.
 #include "render/renderer.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 
 #include "scenes.h"
@@ -53,7 +52,9 @@ RenderOptions small(int spp = 4) {
 // Looking down -Z at the origin, 4 x (4 * kH / kW) units of view.
 Camera front_camera() { return orthographic_camera({0, 0, 10}, {0, 0, 0}, kY, 4.0f * kH / kW); }
 
-Eigen::Vector4f rgba(const Frame& f, int x, int y) { return Eigen::Map<const Eigen::Vector4f>(&f.rgba[4 * f.index(x, y)]); }
+Eigen::Vector4f rgba(const Frame& f, int x, int y) {
+  return Eigen::Map<const Eigen::Vector4f>(&f.rgba[4 * f.index(x, y)]);
+}
 
 TEST(Renderer, AGhostOverAnOpaqueQuadComposites) {
   const TriangleMesh red = quad({0, 0, 0}, 2.0f, kX, kY);
@@ -183,10 +184,10 @@ TEST(Renderer, BuffersReportIdsRanksDepthAndEveryInstanceAlongTheCentreRay) {
   const size_t centre = f.index(kW / 2, kH / 2);
   EXPECT_EQ(f.id[centre], 3);
   EXPECT_EQ(f.rank[centre], 1);
-  EXPECT_NEAR(f.depth[centre], 8.0f, 1e-5f);                   // eye at z = 10, front quad at z = 2
-  EXPECT_EQ(f.mask[centre], 0b11u);                            // the hidden back quad too
+  EXPECT_NEAR(f.depth[centre], 8.0f, 1e-5f);  // eye at z = 10, front quad at z = 2
+  EXPECT_EQ(f.mask[centre], 0b11u);           // the hidden back quad too
   EXPECT_LT((f.normal[centre] - kZ).norm(), 1e-6f);
-  const size_t back_only = f.index(kW / 2 + 12, kH / 2);       // 1 unit right: only the back quad
+  const size_t back_only = f.index(kW / 2 + 12, kH / 2);  // 1 unit right: only the back quad
   EXPECT_EQ(f.id[back_only], 7);
   EXPECT_EQ(f.rank[back_only], 2);
   EXPECT_NEAR(f.depth[back_only], 10.0f, 1e-5f);

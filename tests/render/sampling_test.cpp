@@ -1,8 +1,7 @@
 #include "render/sampling.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <vector>
 
@@ -28,7 +27,8 @@ TEST(Sampling, CorrelatedMultiJitterIsStratifiedInTwoAndOneDimensions) {
         const Eigen::Vector2f u = cmj(s, n, p);
         ASSERT_GE(u.minCoeff(), 0.0f);
         ASSERT_LT(u.maxCoeff(), 1.0f);
-        ++cells[static_cast<int>(u.y() * static_cast<float>(rows)) * m + static_cast<int>(u.x() * static_cast<float>(m))];
+        ++cells[static_cast<int>(u.y() * static_cast<float>(rows)) * m +
+                static_cast<int>(u.x() * static_cast<float>(m))];
         ++ys[static_cast<int>(u.y() * static_cast<float>(n))];
         ++xs[static_cast<int>(u.x() * static_cast<float>(n))];
       }

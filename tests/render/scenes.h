@@ -22,7 +22,8 @@ inline void append(TriangleMesh& mesh, const TriangleMesh& part) {
 
 // A one-sided square of side `size` centred at `centre`, spanned by unit u and v; its normal
 // is u x v (counter-clockwise seen from that side).
-inline TriangleMesh quad(const Eigen::Vector3f& centre, float size, const Eigen::Vector3f& u, const Eigen::Vector3f& v) {
+inline TriangleMesh quad(const Eigen::Vector3f& centre, float size, const Eigen::Vector3f& u,
+                         const Eigen::Vector3f& v) {
   TriangleMesh m;
   const float h = 0.5f * size;
   m.positions = {centre - h * u - h * v, centre + h * u - h * v, centre + h * u + h * v, centre - h * u + h * v};
@@ -33,7 +34,8 @@ inline TriangleMesh quad(const Eigen::Vector3f& centre, float size, const Eigen:
 
 // A closed capsule around the segment a-b: a cylinder of radius r with hemispherical caps;
 // `segments` around, `rings` per cap.
-inline TriangleMesh capsule(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float r, int segments = 32, int rings = 12) {
+inline TriangleMesh capsule(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float r, int segments = 32,
+                            int rings = 12) {
   TriangleMesh m;
   Eigen::Vector3f axis = b - a;
   const float length = axis.norm();
@@ -42,8 +44,11 @@ inline TriangleMesh capsule(const Eigen::Vector3f& a, const Eigen::Vector3f& b, 
   const Eigen::Vector3f e1 = axis.cross(helper).normalized(), e2 = axis.cross(e1);
   // Latitudes from the a pole (-pi/2) to the b pole (+pi/2); the equator is doubled, once per cap.
   std::vector<std::pair<float, const Eigen::Vector3f*>> lats;
-  for (int i = 0; i <= rings; ++i) lats.push_back({-0.5f * std::numbers::pi_v<float> * (1.0f - static_cast<float>(i) / static_cast<float>(rings)), &a});
-  for (int i = 0; i <= rings; ++i) lats.push_back({0.5f * std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(rings), &b});
+  for (int i = 0; i <= rings; ++i)
+    lats.push_back(
+        {-0.5f * std::numbers::pi_v<float> * (1.0f - static_cast<float>(i) / static_cast<float>(rings)), &a});
+  for (int i = 0; i <= rings; ++i)
+    lats.push_back({0.5f * std::numbers::pi_v<float> * static_cast<float>(i) / static_cast<float>(rings), &b});
   const int cols = segments + 1;
   for (const auto& [lat, centre] : lats)
     for (int s = 0; s <= segments; ++s) {
@@ -76,22 +81,23 @@ inline TriangleMesh figure(float x, float z, float phase, float detail = 1.0f) {
   const float swing = 0.45f * std::sin(phase), knee = 0.35f * (1.0f + std::cos(phase));
   TriangleMesh m;
   const Eigen::Vector3f pelvis = at(0.0f, 0.95f, 0.0f), neck = at(0.05f, 1.5f, 0.0f);
-  append(m, capsule(pelvis, neck, 0.15f, seg, rings));                               // torso
-  append(m, sphere(at(0.08f, 1.68f, 0.0f), 0.12f, seg, rings + 2));                   // head
+  append(m, capsule(pelvis, neck, 0.15f, seg, rings));               // torso
+  append(m, sphere(at(0.08f, 1.68f, 0.0f), 0.12f, seg, rings + 2));  // head
   for (int side = -1; side <= 1; side += 2) {
     const float s = static_cast<float>(side), sw = s * swing;
     const Eigen::Vector3f hip = at(0.0f, 0.92f, 0.1f * s);
     const Eigen::Vector3f knee_p = hip + 0.45f * Eigen::Vector3f(std::sin(sw), -std::cos(sw), 0.0f);
     const float shin = sw - (sw < 0.0f ? knee : 0.1f);
     const Eigen::Vector3f ankle = knee_p + 0.43f * Eigen::Vector3f(std::sin(shin), -std::cos(shin), 0.0f);
-    append(m, capsule(hip, knee_p, 0.075f, seg, rings));                                // thigh
-    append(m, capsule(knee_p, ankle, 0.06f, seg, rings));                               // shin
+    append(m, capsule(hip, knee_p, 0.075f, seg, rings));                                          // thigh
+    append(m, capsule(knee_p, ankle, 0.06f, seg, rings));                                         // shin
     append(m, capsule(ankle, ankle + Eigen::Vector3f(0.16f, -0.02f, 0.0f), 0.045f, seg, rings));  // foot
     const Eigen::Vector3f shoulder = at(0.04f, 1.42f, 0.2f * s);
     const Eigen::Vector3f elbow = shoulder + 0.3f * Eigen::Vector3f(-std::sin(sw), -std::cos(sw), 0.05f * s);
-    const Eigen::Vector3f wrist = elbow + 0.27f * Eigen::Vector3f(-std::sin(sw) + 0.5f, -std::cos(sw), 0.0f).normalized();
-    append(m, capsule(shoulder, elbow, 0.05f, seg, rings));                             // upper arm
-    append(m, capsule(elbow, wrist, 0.042f, seg, rings));                               // forearm
+    const Eigen::Vector3f wrist =
+        elbow + 0.27f * Eigen::Vector3f(-std::sin(sw) + 0.5f, -std::cos(sw), 0.0f).normalized();
+    append(m, capsule(shoulder, elbow, 0.05f, seg, rings));  // upper arm
+    append(m, capsule(elbow, wrist, 0.042f, seg, rings));    // forearm
   }
   return m;
 }

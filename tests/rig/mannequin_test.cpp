@@ -1,9 +1,8 @@
 #include "rig/mannequin.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
+#include <gtest/gtest.h>
 #include <map>
 #include <numbers>
 

@@ -1,9 +1,8 @@
 #include "rig/obj_rig.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "motion/clip.h"
@@ -272,7 +271,8 @@ TEST(ObjMesh, FacesAreCountedBeforeTinyObjLoaderReadsThem) {
 
 // Found by fuzzing: tinyobjloader turns a skin-weight line's joint into an int unchecked.
 TEST(ObjMesh, SkinWeightLinesAreSkipped) {
-  const TriangleMesh mesh = parse_obj_mesh("m.obj", "v 0 0 0\nv 1 0 0\nvw 3 2e38\nv 0 1 0\n  vw 1 0 1 1e380\nf 1 2 3\n");
+  const TriangleMesh mesh =
+      parse_obj_mesh("m.obj", "v 0 0 0\nv 1 0 0\nvw 3 2e38\nv 0 1 0\n  vw 1 0 1 1e380\nf 1 2 3\n");
   EXPECT_EQ(mesh.vertex_count(), 3);
   EXPECT_EQ(mesh.triangle_count(), 1);
 }
@@ -281,10 +281,10 @@ TEST(ObjMesh, SkinWeightLinesAreSkipped) {
 // them apart, so each must get heat of its own, or the system is singular.
 TEST(BoneHeat, PartsJoinedOnlyByADegenerateTriangleAreWeightedApart) {
   TriangleMesh mesh = parse_obj_mesh("m.obj",
-                                     "v 0 0 0\nv 1 0 0\nv 0 1 0\n"        // part A
-                                     "v 5 0 0\nv 6 0 0\nv 5 1 0\n"        // part B, no bone near
-                                     "v 1 0 0\n"                            // on A's vertex 2
-                                     "f 1 2 3\nf 4 6 5\nf 2 7 4\n");       // B faces away; 2, 7, 4: no area
+                                     "v 0 0 0\nv 1 0 0\nv 0 1 0\n"    // part A
+                                     "v 5 0 0\nv 6 0 0\nv 5 1 0\n"    // part B, no bone near
+                                     "v 1 0 0\n"                      // on A's vertex 2
+                                     "f 1 2 3\nf 4 6 5\nf 2 7 4\n");  // B faces away; 2, 7, 4: no area
   // Below A: A's skin sees the bones, B's (facing away) does not.
   const Eigen::MatrixXd w = bone_heat_weights(mesh, {{Eigen::Vector3d(0.2, 0.2, -2), Eigen::Vector3d(0.2, 0.2, -1)},
                                                      {Eigen::Vector3d(0.3, 0.3, -2), Eigen::Vector3d(0.3, 0.3, -1.5)}});

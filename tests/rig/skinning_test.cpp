@@ -1,8 +1,7 @@
 #include "rig/skinning.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 
 #include "rig/loft.h"

@@ -12,5 +12,4 @@ const char* __lsan_default_options() { return "print_suppressions=0"; }
 // Caches that third-party libraries keep until the process ends, which LeakSanitizer reports as
 // leaks: fontconfig's font lists (cairo's text loads them) and cairo's own.
 const char* __lsan_default_suppressions() { return "leak:libfontconfig.so\nleak:libcairo.so\n"; }
-
 }

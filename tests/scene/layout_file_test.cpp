@@ -1,9 +1,8 @@
 #include "scene/layout_file.h"
 
+#include <filesystem>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include <filesystem>
 #include <regex>
 
 #include "test_paths.h"
@@ -104,18 +103,22 @@ TEST(LayoutFile, NeighboursShareTheExactGutterAndTheOuterPanelsTouchTheMargins) 
   // Odd and even gutters, sizes that do not divide evenly: each edge is rounded, never a width,
   // and a middle panel is as wide as an outer one (within the pixel rounding takes).
   for (int gutter : {0, 1, 7, 10, 15}) {
-    const PageTemplate t = parse_layout("l.json", R"({"page": {"margin": 13, "gutter": )" + std::to_string(gutter) +
-                                                      R"(}, "caption": {"text": ""}, "grid": {"rows": 3, "columns": 7}})");
+    const PageTemplate t =
+        parse_layout("l.json", R"({"page": {"margin": 13, "gutter": )" + std::to_string(gutter) +
+                                   R"(}, "caption": {"text": ""}, "grid": {"rows": 3, "columns": 7}})");
     for (int width = 301; width <= 1700; width += 233) {
       const int height = 200 + width / 3;
       const PagePlacement p = place_page(t, width, height);
-      const std::string what = std::to_string(width) + "x" + std::to_string(height) + " gutter " + std::to_string(gutter);
+      const std::string what =
+          std::to_string(width) + "x" + std::to_string(height) + " gutter " + std::to_string(gutter);
       for (int row = 0; row < 3; ++row) {
-        const PixelRect first = p.panels[static_cast<size_t>(row * 7)].image, last = p.panels[static_cast<size_t>(row * 7 + 6)].image;
+        const PixelRect first = p.panels[static_cast<size_t>(row * 7)].image,
+                        last = p.panels[static_cast<size_t>(row * 7 + 6)].image;
         EXPECT_EQ(first.x, 13) << what;
         EXPECT_EQ(last.x + last.width, width - 13) << what;
         for (int c = 0; c + 1 < 7; ++c) {
-          const PixelRect a = p.panels[static_cast<size_t>(row * 7 + c)].image, b = p.panels[static_cast<size_t>(row * 7 + c + 1)].image;
+          const PixelRect a = p.panels[static_cast<size_t>(row * 7 + c)].image,
+                          b = p.panels[static_cast<size_t>(row * 7 + c + 1)].image;
           EXPECT_EQ(b.x - (a.x + a.width), gutter) << what << " row " << row << " column " << c;
           EXPECT_LE(std::abs(a.width - b.width), 1) << what;
         }
@@ -133,8 +136,10 @@ TEST(LayoutFile, NeighboursShareTheExactGutterAndTheOuterPanelsTouchTheMargins) 
 
 TEST(LayoutFile, ACaptionBandBelowComesOutOfThePanelsRect) {
   const std::string grid = R"("page": {"margin": 20, "gutter": 10}, "grid": {"rows": 2, "columns": 2})";
-  const PagePlacement none = place_page(parse_layout("l.json", "{" + grid + R"(, "caption": {"text": ""}})"), 1000, 600);
-  const PagePlacement band = place_page(parse_layout("l.json", "{" + grid + R"(, "caption": {"height": 40}})"), 1000, 600);
+  const PagePlacement none =
+      place_page(parse_layout("l.json", "{" + grid + R"(, "caption": {"text": ""}})"), 1000, 600);
+  const PagePlacement band =
+      place_page(parse_layout("l.json", "{" + grid + R"(, "caption": {"height": 40}})"), 1000, 600);
   for (size_t i = 0; i < 4; ++i) {
     const PixelRect a = none.panels[i].image, b = band.panels[i].image, c = band.panels[i].caption;
     EXPECT_EQ(b.x, a.x);
@@ -142,7 +147,7 @@ TEST(LayoutFile, ACaptionBandBelowComesOutOfThePanelsRect) {
     EXPECT_EQ(b.width, a.width);
     EXPECT_EQ(b.height, a.height - 40);
     EXPECT_EQ(r(c), (std::vector<int>{a.x, b.y + b.height, a.width, 40}));  // right under the image
-    EXPECT_EQ(band.panels[i].caption_text, "frame {frame}");               // the default text
+    EXPECT_EQ(band.panels[i].caption_text, "frame {frame}");                // the default text
   }
   // The default band: 28 px for the default 18 px font.
   const PagePlacement fallback = place_page(parse_layout("l.json", "{" + grid + "}"), 1000, 600);
@@ -151,7 +156,8 @@ TEST(LayoutFile, ACaptionBandBelowComesOutOfThePanelsRect) {
 }
 
 TEST(LayoutFile, AnInsideCaptionIsDrawnOverTheImageBottom) {
-  const PageTemplate t = parse_layout("l.json", R"({"page": {"margin": 20, "gutter": 10}, "grid": {"rows": 2, "columns": 2},
+  const PageTemplate t =
+      parse_layout("l.json", R"({"page": {"margin": 20, "gutter": 10}, "grid": {"rows": 2, "columns": 2},
                                                    "caption": {"place": "inside", "height": 30, "align": "right"}})");
   EXPECT_EQ(t.caption.place, LayoutCaption::Place::kInside);
   EXPECT_EQ(t.caption.align, TextAlign::kRight);
@@ -230,7 +236,8 @@ TEST(LayoutFile, ATooSmallPageSaysWhatItNeeds) {
   const PageTemplate t = read_layout_file(testing::source_path("layout/grid-3x2.json"));
   const std::string file = testing::source_path("layout/grid-3x2.json");
   const std::string e = placement_error(t, 80, 150);
-  EXPECT_THAT(e, StartsWith(file + ": /page: a page of 80x150 px is too small for the layout (panel 1's image would be "));
+  EXPECT_THAT(e,
+              StartsWith(file + ": /page: a page of 80x150 px is too small for the layout (panel 1's image would be "));
   const std::smatch m = [&e] {
     std::smatch found;
     std::regex_search(e, found, std::regex("it needs about ([0-9]+)x([0-9]+) px$"));
@@ -244,13 +251,17 @@ TEST(LayoutFile, ATooSmallPageSaysWhatItNeeds) {
   EXPECT_THAT(placement_error(t, need_w - 4, need_h), HasSubstr("too small"));
   EXPECT_THAT(placement_error(t, need_w, need_h - 4), HasSubstr("too small"));
   // Margins and title alone overflow the page.
-  EXPECT_THAT(placement_error(t, 60, 1600),
-              HasSubstr("a page of 60x1600 px is too small for the layout (the margins and the title leave no room for the panels)"));
+  EXPECT_THAT(
+      placement_error(t, 60, 1600),
+      HasSubstr(
+          "a page of 60x1600 px is too small for the layout (the margins and the title leave no room for the panels)"));
   EXPECT_EQ(placement_error(t, 8, 1600), file + ": /page: a page of 8x1600 px: expected sides in [16, 16384]");
   // A programmatic layout is named by its name.
-  EXPECT_THAT(placement_error(grid_template(1, 7), 100, 100), StartsWith("layout grid-1x7: a page of 100x100 px is too small"));
+  EXPECT_THAT(placement_error(grid_template(1, 7), 100, 100),
+              StartsWith("layout grid-1x7: a page of 100x100 px is too small"));
   // An inside caption must fit its image.
-  const PageTemplate inside = parse_layout("l.json", R"({"page": {"margin": 0, "gutter": 0}, "grid": {"rows": 4, "columns": 1},
+  const PageTemplate inside =
+      parse_layout("l.json", R"({"page": {"margin": 0, "gutter": 0}, "grid": {"rows": 4, "columns": 1},
                                                         "caption": {"place": "inside", "height": 30}})");
   EXPECT_THAT(placement_error(inside, 100, 100), HasSubstr("panel 1's image would be 100x25 px, at least 8x30 needed"));
   EXPECT_EQ(placement_error(inside, 100, 120), "<no error>");
@@ -380,12 +391,14 @@ TEST(LayoutFile, BadLayoutsNameTheFileTheFieldAndWhatWasExpected) {
   const std::string grid = R"("grid": {"rows": 2, "columns": 2})";
   // Syntax: line and column.
   EXPECT_EQ(error_of("{\n  \"grid\": {\"rows\": 2,}\n}"),
-            "layout/l.json:2:22: not valid JSON: syntax error while parsing object key - unexpected '}'; expected string literal");
+            "layout/l.json:2:22: not valid JSON: syntax error while parsing object key - unexpected '}'; expected "
+            "string literal");
   // Unknown keys, at the top and nested.
   EXPECT_EQ(error_of("{" + grid + R"(, "margin": 3})"), "layout/l.json: /margin: unknown key");
   EXPECT_EQ(error_of("{" + grid + R"(, "page": {"colour": "#ffffff"}})"), "layout/l.json: /page/colour: unknown key");
   EXPECT_EQ(error_of(R"({"grid": {"rows": 2, "cols": 2}})"), "layout/l.json: /grid/cols: unknown key");
-  EXPECT_EQ(error_of(R"({"panels": [{"rect": [0, 0, 1, 1], "text": "x"}]})"), "layout/l.json: /panels/0/text: unknown key");
+  EXPECT_EQ(error_of(R"({"panels": [{"rect": [0, 0, 1, 1], "text": "x"}]})"),
+            "layout/l.json: /panels/0/text: unknown key");
   // The arrangement: missing, misspelt, twice.
   EXPECT_EQ(error_of("{}"), "layout/l.json: expected a panel arrangement: one of \"grid\", \"rows\" or \"panels\"");
   EXPECT_EQ(error_of(R"({"panel": [{"rect": [0, 0, 1, 1]}]})"), "layout/l.json: /panel: unknown key");
@@ -394,9 +407,12 @@ TEST(LayoutFile, BadLayoutsNameTheFileTheFieldAndWhatWasExpected) {
   EXPECT_EQ(error_of(R"({"rows": [1], "panels": []})"),
             "layout/l.json: /panels: expected one panel arrangement only, found both \"rows\" and \"panels\"");
   // Rows and columns, at least one panel.
-  EXPECT_EQ(error_of(R"({"grid": {"rows": 0, "columns": 2}})"), "layout/l.json: /grid/rows: expected a whole number in [1, 1048576]");
-  EXPECT_EQ(error_of(R"({"rows": [2, 0]})"), "layout/l.json: /rows: expected an array of whole numbers in [1, 1048576]");
-  EXPECT_EQ(error_of(R"({"rows": []})"), "layout/l.json: /rows: expected the panels of each row, e.g. [1, 3, 2], found []");
+  EXPECT_EQ(error_of(R"({"grid": {"rows": 0, "columns": 2}})"),
+            "layout/l.json: /grid/rows: expected a whole number in [1, 1048576]");
+  EXPECT_EQ(error_of(R"({"rows": [2, 0]})"),
+            "layout/l.json: /rows: expected an array of whole numbers in [1, 1048576]");
+  EXPECT_EQ(error_of(R"({"rows": []})"),
+            "layout/l.json: /rows: expected the panels of each row, e.g. [1, 3, 2], found []");
   EXPECT_EQ(error_of(R"({"panels": []})"), "layout/l.json: /panels: expected at least one panel, found []");
   // Rects: outside [0, 1], not 4 numbers, empty, past the edge.
   EXPECT_EQ(error_of(R"({"panels": [{"rect": [-0.1, 0, 0.5, 1]}]})"),
@@ -414,34 +430,48 @@ TEST(LayoutFile, BadLayoutsNameTheFileTheFieldAndWhatWasExpected) {
   EXPECT_EQ(error_of(R"({"panels": [{"rect": [0, 0.7, 1, 0.5]}]})"),
             "layout/l.json: /panels/0/rect: expected y + height <= 1 (inside the panel area), found 1.2");
   // Overlapping panels; a hairline is allowed.
-  EXPECT_EQ(error_of(R"({"panels": [{"rect": [0, 0, 0.6, 1]}, {"rect": [0, 0, 1, 0.1]}, {"rect": [0.5, 0.2, 0.5, 0.8]}]})"),
-            "layout/l.json: /panels/1/rect: expected a rect that does not overlap /panels/0, found them sharing 0.6 x 0.1 of the panel area");
+  EXPECT_EQ(
+      error_of(R"({"panels": [{"rect": [0, 0, 0.6, 1]}, {"rect": [0, 0, 1, 0.1]}, {"rect": [0.5, 0.2, 0.5, 0.8]}]})"),
+      "layout/l.json: /panels/1/rect: expected a rect that does not overlap /panels/0, found them sharing 0.6 x 0.1 of "
+      "the panel area");
   EXPECT_EQ(error_of(R"({"panels": [{"rect": [0, 0, 0.6, 0.5]}, {"rect": [0.5, 0, 0.5, 1]}]})"),
-            "layout/l.json: /panels/1/rect: expected a rect that does not overlap /panels/0, found them sharing 0.1 x 0.5 of the panel area");
+            "layout/l.json: /panels/1/rect: expected a rect that does not overlap /panels/0, found them sharing 0.1 x "
+            "0.5 of the panel area");
   EXPECT_EQ(error_of(R"({"panels": [{"rect": [0, 0, 0.5005, 1]}, {"rect": [0.5, 0, 0.5, 1]}]})"), "<no error>");
   // 65 panels, each way of writing them.
-  EXPECT_EQ(error_of(R"({"grid": {"rows": 5, "columns": 13}})"), "layout/l.json: /grid/columns: expected at most 64 panels (SYNOPSIS_MAX_PANELS raises it), found 5 x 13");
-  EXPECT_EQ(error_of(R"({"rows": [60, 5]})"), "layout/l.json: /rows: expected at most 64 panels (SYNOPSIS_MAX_PANELS raises it), found 65");
+  EXPECT_EQ(error_of(R"({"grid": {"rows": 5, "columns": 13}})"),
+            "layout/l.json: /grid/columns: expected at most 64 panels (SYNOPSIS_MAX_PANELS raises it), found 5 x 13");
+  EXPECT_EQ(error_of(R"({"rows": [60, 5]})"),
+            "layout/l.json: /rows: expected at most 64 panels (SYNOPSIS_MAX_PANELS raises it), found 65");
   std::string many = R"({"page": {"width": 16384, "gutter": 0, "margin": 0}, "caption": {"text": ""}, "panels": [)";
-  for (int i = 0; i < 65; ++i) many += (i ? ", " : "") + std::string(R"({"rect": [)") + std::to_string(i / 65.0) + ", 0, 0.015, 1]}";
-  EXPECT_EQ(error_of(many + "]}"), "layout/l.json: /panels: expected at most 64 panels (SYNOPSIS_MAX_PANELS raises it), found 65");
+  for (int i = 0; i < 65; ++i)
+    many += (i ? ", " : "") + std::string(R"({"rect": [)") + std::to_string(i / 65.0) + ", 0, 0.015, 1]}";
+  EXPECT_EQ(error_of(many + "]}"),
+            "layout/l.json: /panels: expected at most 64 panels (SYNOPSIS_MAX_PANELS raises it), found 65");
   EXPECT_EQ(error_of(R"({"grid": {"rows": 8, "columns": 8}})"), "<no error>");  // 64 is fine
   // Placeholders: unknown, unmatched either way, where they are written.
   EXPECT_EQ(error_of("{" + grid + R"(, "caption": {"text": "frame {fram}"}})"),
-            "layout/l.json: /caption/text: expected a known placeholder ({clip} {frame} {time} {rank} {panel} {panels} {style}), "
+            "layout/l.json: /caption/text: expected a known placeholder ({clip} {frame} {time} {rank} {panel} {panels} "
+            "{style}), "
             "found \"{fram}\"");
   EXPECT_EQ(error_of(R"({"panels": [{"rect": [0, 0, 1, 0.5]}, {"rect": [0, 0.5, 1, 0.5], "caption": "{}"}]})"),
-            "layout/l.json: /panels/1/caption: expected a known placeholder ({clip} {frame} {time} {rank} {panel} {panels} {style}), "
+            "layout/l.json: /panels/1/caption: expected a known placeholder ({clip} {frame} {time} {rank} {panel} "
+            "{panels} {style}), "
             "found \"{}\"");
   EXPECT_EQ(error_of("{" + grid + R"(, "title": {"text": "{clip"}})"),
-            "layout/l.json: /title/text: expected balanced braces (\"{{\" and \"}}\" for literal ones), found an unmatched \"{\" at character 1");
+            "layout/l.json: /title/text: expected balanced braces (\"{{\" and \"}}\" for literal ones), found an "
+            "unmatched \"{\" at character 1");
   EXPECT_EQ(error_of("{" + grid + R"(, "title": {"text": "a } b"}})"),
-            "layout/l.json: /title/text: expected balanced braces (\"{{\" and \"}}\" for literal ones), found an unmatched \"}\" at character 3");
+            "layout/l.json: /title/text: expected balanced braces (\"{{\" and \"}}\" for literal ones), found an "
+            "unmatched \"}\" at character 3");
   EXPECT_EQ(error_of("{" + grid + R"(, "caption": {"text": "· {time {frame}"}})"),  // counted in characters, not bytes
-            "layout/l.json: /caption/text: expected balanced braces (\"{{\" and \"}}\" for literal ones), found an unmatched \"{\" at character 3");
+            "layout/l.json: /caption/text: expected balanced braces (\"{{\" and \"}}\" for literal ones), found an "
+            "unmatched \"{\" at character 3");
   // Values out of range, of the wrong kind, bands lower than their font.
-  EXPECT_EQ(error_of("{" + grid + R"(, "page": {"width": 15}})"), "layout/l.json: /page/width: expected a whole number in [16, 16384]");
-  EXPECT_EQ(error_of("{" + grid + R"(, "page": {"margin": -1}})"), "layout/l.json: /page/margin: expected a whole number in [0, 16384]");
+  EXPECT_EQ(error_of("{" + grid + R"(, "page": {"width": 15}})"),
+            "layout/l.json: /page/width: expected a whole number in [16, 16384]");
+  EXPECT_EQ(error_of("{" + grid + R"(, "page": {"margin": -1}})"),
+            "layout/l.json: /page/margin: expected a whole number in [0, 16384]");
   EXPECT_EQ(error_of("{" + grid + R"(, "caption": {"text": 3}})"), "layout/l.json: /caption/text: expected a string");
   EXPECT_EQ(error_of("{" + grid + R"(, "caption": {"place": "above"}})"),
             "layout/l.json: /caption/place: expected one of below|inside, found \"above\"");
@@ -452,13 +482,12 @@ TEST(LayoutFile, BadLayoutsNameTheFileTheFieldAndWhatWasExpected) {
   EXPECT_EQ(error_of("{" + grid + R"(, "border": {"colour": "black"}})"),
             "layout/l.json: /border/colour: expected a colour \"#RRGGBB\" or [r, g, b] in [0, 1]");
   // A layout that cannot fit its own default page fails when read, naming /page.
-  EXPECT_THAT(error_of(R"({"page": {"width": 200, "height": 100}, "grid": {"rows": 2, "columns": 8}})"),
-              StartsWith("layout/l.json: /page: a page of 200x100 px is too small for the layout (panel 1's image would be "));
+  EXPECT_THAT(
+      error_of(R"({"page": {"width": 200, "height": 100}, "grid": {"rows": 2, "columns": 8}})"),
+      StartsWith("layout/l.json: /page: a page of 200x100 px is too small for the layout (panel 1's image would be "));
 }
 
-TEST(LayoutFile, AMissingFileIsAnInputError) {
-  EXPECT_THROW(read_layout_file("/nonexistent/layout.json"), InputError);
-}
+TEST(LayoutFile, AMissingFileIsAnInputError) { EXPECT_THROW(read_layout_file("/nonexistent/layout.json"), InputError); }
 
 // ---- Finding a layout by name -----------------------------------------------------------------
 
@@ -477,16 +506,17 @@ TEST(LayoutFile, ANameIsLookedUpInTheLayoutFolder) {
   EXPECT_EQ(find_layout("mine", scratch.string()), mine);  // any folder the caller names
   // Not found: a path names itself, a name lists what there is.
   EXPECT_THROW(find_layout("mine.json", dir), InputError);  // ".json": a path, and not in the working folder
-  EXPECT_EQ([&] {
-    try {
-      find_layout("grid-9x9", dir);
-    } catch (const InputError& e) {
-      return std::string(e.what());
-    }
-    return std::string("<no error>");
-  }(),
-            "no layout named \"grid-9x9\" in " + dir +
-                " (the layouts there: grid-2x2, grid-3x2, page-3rows, strip-4, strip-6; or give the path of a .json file)");
+  EXPECT_EQ(
+      [&] {
+        try {
+          find_layout("grid-9x9", dir);
+        } catch (const InputError& e) {
+          return std::string(e.what());
+        }
+        return std::string("<no error>");
+      }(),
+      "no layout named \"grid-9x9\" in " + dir +
+          " (the layouts there: grid-2x2, grid-3x2, page-3rows, strip-4, strip-6; or give the path of a .json file)");
   EXPECT_THROW(find_layout("grid-2x2", (scratch / "empty").string()), InputError);
   std::filesystem::remove_all(scratch);
 }

@@ -1,8 +1,7 @@
 #include "scene/material_file.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 #include "test_paths.h"
 #include "util/error.h"
@@ -71,18 +70,25 @@ TEST(MaterialFile, BadFilesNameTheLineAndWhatWasExpected) {
   EXPECT_EQ(error_of(""), "m.txt: expected at least one 'material NAME' block");
   EXPECT_EQ(error_of("ranks 1\n"), "m.txt:1:1: expected 'material NAME' before 'ranks'");
   EXPECT_EQ(error_of("material a\n ranks 1\n shine 3\n"),
-            "m.txt:3:2: expected one of material, ranks, colour, roughness, rim, outline, opacity, fade, desaturation; found 'shine'");
-  EXPECT_EQ(error_of("material a\n ranks 1\n opacity 1.5\n"), "m.txt:3:10: expected an opacity in [0.00, 1.00], found '1.5'");
+            "m.txt:3:2: expected one of material, ranks, colour, roughness, rim, outline, opacity, fade, desaturation; "
+            "found 'shine'");
+  EXPECT_EQ(error_of("material a\n ranks 1\n opacity 1.5\n"),
+            "m.txt:3:10: expected an opacity in [0.00, 1.00], found '1.5'");
   EXPECT_EQ(error_of("material a\n ranks 1\n colour #12345\n"), "m.txt:3:9: expected a colour #RRGGBB, found '#12345'");
-  EXPECT_EQ(error_of("material a\n ranks 1\n colour #12345g\n"), "m.txt:3:9: expected a colour #RRGGBB, found '#12345g'");
-  EXPECT_EQ(error_of("material a\n ranks 0\n"), "m.txt:2:8: expected a rank range (N, N-M or N-) with ranks >= 1, found '0'");
-  EXPECT_EQ(error_of("material a\n ranks 3-2\n"), "m.txt:2:8: expected a rank range (N, N-M or N-) with ranks >= 1, found '3-2'");
-  EXPECT_EQ(error_of("material a\n ranks x\n"), "m.txt:2:8: expected a rank range (N, N-M or N-) with ranks >= 1, found 'x'");
+  EXPECT_EQ(error_of("material a\n ranks 1\n colour #12345g\n"),
+            "m.txt:3:9: expected a colour #RRGGBB, found '#12345g'");
+  EXPECT_EQ(error_of("material a\n ranks 0\n"),
+            "m.txt:2:8: expected a rank range (N, N-M or N-) with ranks >= 1, found '0'");
+  EXPECT_EQ(error_of("material a\n ranks 3-2\n"),
+            "m.txt:2:8: expected a rank range (N, N-M or N-) with ranks >= 1, found '3-2'");
+  EXPECT_EQ(error_of("material a\n ranks x\n"),
+            "m.txt:2:8: expected a rank range (N, N-M or N-) with ranks >= 1, found 'x'");
   EXPECT_EQ(error_of("material a\n roughness 0.2\n"), "m.txt:1: material 'a' has no 'ranks' line");
   EXPECT_EQ(error_of("material a\n ranks 2-\n"), "m.txt:1: material 'a' starts at rank 2; expected rank 1");
   EXPECT_EQ(error_of("material a\n ranks 1-3\nmaterial b\n ranks 3-\n"),
             "m.txt:3: material 'b' starts at rank 3, which an earlier block already covers; expected rank 4");
-  EXPECT_EQ(error_of("material a\n ranks 1-\nmaterial b\n ranks 5-\n"), "m.txt:3: material 'b': ranks already covered by 'a' (1-)");
+  EXPECT_EQ(error_of("material a\n ranks 1-\nmaterial b\n ranks 5-\n"),
+            "m.txt:3: material 'b': ranks already covered by 'a' (1-)");
   EXPECT_EQ(error_of("material a\n ranks 1\nmaterial a\n"), "m.txt:3:10: material 'a' is defined twice");
   EXPECT_EQ(error_of("material a\n ranks 1 2\n"), "m.txt:2:10: expected the end of the line, found '2'");
 }

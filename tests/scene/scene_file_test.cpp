@@ -20,7 +20,7 @@ std::string error_of(const std::string& text) {
 TEST(SceneFile, AClipAloneTakesEveryDefault) {
   const SceneSpec s = parse_scene("scenes/s.json", R"({"clip": "clips/walk.bvh"})");
   const SceneSpec d;
-  EXPECT_EQ(s.clip, "scenes/clips/walk.bvh");  // relative to the scene's folder
+  EXPECT_EQ(s.clip, "scenes/clips/walk.bvh");   // relative to the scene's folder
   EXPECT_FALSE(s.selection.poses.has_value());  // the style's own
   EXPECT_EQ(s.selection.method, "rmds");
   EXPECT_EQ(s.rig.kind, RigSpec::Kind::kMannequin);
@@ -100,23 +100,29 @@ TEST(SceneFile, EveryFieldIsRead) {
 // Every key the scene's style or camera would not use is refused, never dropped quietly.
 TEST(SceneFile, KeysTheSceneWouldNotUseAreRefused) {
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"name": "plain", "opaque_overlap": 0.2}})"),
-            "scenes/s.json: /style/opaque_overlap: expected no \"opaque_overlap\" for the plain style; it is for strobe, thumbnail or segments");
+            "scenes/s.json: /style/opaque_overlap: expected no \"opaque_overlap\" for the plain style; it is for "
+            "strobe, thumbnail or segments");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"name": "thumbnail", "extra_poses": 2}})"),
-            "scenes/s.json: /style/extra_poses: expected no \"extra_poses\" for the thumbnail style; it is for strobe or segments");
+            "scenes/s.json: /style/extra_poses: expected no \"extra_poses\" for the thumbnail style; it is for strobe "
+            "or segments");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"layout": "grid-3x2"}})"),
             "scenes/s.json: /style/layout: expected no \"layout\" for the strobe style; it is for panels");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"name": "strip", "rows": [1, 2]}})"),
             "scenes/s.json: /style/rows: expected no \"rows\" for the strip style; it is for rows");
-  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"max_segments": 2}})"),
-            "scenes/s.json: /style/max_segments: expected no \"max_segments\" for the strobe style; it is for segments");
+  EXPECT_EQ(
+      error_of(R"({"clip": "a.bvh", "style": {"max_segments": 2}})"),
+      "scenes/s.json: /style/max_segments: expected no \"max_segments\" for the strobe style; it is for segments");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"name": "thumbnail", "thumbnail_poses": 2}})"),
-            "scenes/s.json: /style/thumbnail_poses: expected nothing here: the number of poses is /selection/poses for every style now");
+            "scenes/s.json: /style/thumbnail_poses: expected nothing here: the number of poses is /selection/poses for "
+            "every style now");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "camera": {"projection": "orthographic", "fov": 30}})"),
             "scenes/s.json: /camera/fov: expected no field of view for an orthographic camera");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "camera": {"eye": [0, 1, 9], "target": [0, 1, 0], "elevation": 20}})"),
-            "scenes/s.json: /camera/elevation: expected no \"elevation\" with a fixed camera (\"eye\" and \"target\"); it is for the automatic one");
+            "scenes/s.json: /camera/elevation: expected no \"elevation\" with a fixed camera (\"eye\" and \"target\"); "
+            "it is for the automatic one");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "camera": {"view_height": 20}})"),
-            "scenes/s.json: /camera/view_height: expected no \"view_height\" here: only a fixed orthographic camera uses it (the automatic camera frames the poses)");
+            "scenes/s.json: /camera/view_height: expected no \"view_height\" here: only a fixed orthographic camera "
+            "uses it (the automatic camera frames the poses)");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "floor": {"enabled": false, "colour": "#ffffff"}})"),
             "scenes/s.json: /floor/colour: expected no colour for a floor that is not drawn (\"enabled\": false)");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "rig": {"mesh": "body.obj"}})"),
@@ -124,34 +130,45 @@ TEST(SceneFile, KeysTheSceneWouldNotUseAreRefused) {
 }
 
 TEST(SceneFile, BadScenesNameTheFieldAndWhatWasExpected) {
-  EXPECT_EQ(error_of("{\n  \"clip\": \"a.bvh\",\n  \"scale\": ,\n}"), "scenes/s.json:3:12: not valid JSON: syntax error while parsing value - unexpected ','; expected '[', '{', or a literal");
+  EXPECT_EQ(error_of("{\n  \"clip\": \"a.bvh\",\n  \"scale\": ,\n}"),
+            "scenes/s.json:3:12: not valid JSON: syntax error while parsing value - unexpected ','; expected '[', '{', "
+            "or a literal");
   EXPECT_EQ(error_of("[1]"), "scenes/s.json: expected a JSON object { ... } at the top");
   EXPECT_EQ(error_of("{}"), "scenes/s.json: /clip: expected the motion clip to render (a path)");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "camra": {}})"), "scenes/s.json: /camra: unknown key");
-  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "camera": {"fov": 0}})"), "scenes/s.json: /camera/fov: expected a number in [1, 170]");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "camera": {"fov": 0}})"),
+            "scenes/s.json: /camera/fov: expected a number in [1, 170]");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "camera": {"eye": [0, 1, 2]}})"),
             "scenes/s.json: /camera/target: expected both \"eye\" and \"target\" for a fixed camera, or neither");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "camera": {"eye": [0, 1], "target": [0, 0, 0]}})"),
             "scenes/s.json: /camera/eye: expected an array of 3 numbers");
-  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "camera": {"projection": "orthographic", "eye": [0, 1, 9], "target": [0, 1, 0]}})"),
-            "scenes/s.json: /camera/view_height: expected the height (world units) the image spans, for a fixed orthographic camera");
+  EXPECT_EQ(
+      error_of(R"({"clip": "a.bvh", "camera": {"projection": "orthographic", "eye": [0, 1, 9], "target": [0, 1, 0]}})"),
+      "scenes/s.json: /camera/view_height: expected the height (world units) the image spans, for a fixed orthographic "
+      "camera");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "selection": {"poses": 0}})"),
             "scenes/s.json: /selection/poses: expected a whole number in [1, 64]");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "selection": {"method": "best"}})"),
-            "scenes/s.json: /selection/method: expected one of rmds|mds|classical|pca|raw|uniform|simplify|kmedoids, found \"best\"");
+            "scenes/s.json: /selection/method: expected one of rmds|mds|classical|pca|raw|uniform|simplify|kmedoids, "
+            "found \"best\"");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"name": "comic"}})"),
-            "scenes/s.json: /style/name: expected one of strobe|plain|expanded|thumbnail|strip|rows|panels|segments, found \"comic\"");
+            "scenes/s.json: /style/name: expected one of strobe|plain|expanded|thumbnail|strip|rows|panels|segments, "
+            "found \"comic\"");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "rig": {"kind": "obj"}})"),
             "scenes/s.json: /rig/mesh: expected the character's OBJ file (a path) for \"kind\": \"obj\"");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "rig": {"kind": "obj", "mesh": "b.obj"}})"),
             "scenes/s.json: /rig/map: expected the joint map file (a path) for \"kind\": \"obj\"");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "floor": {"colour": "#12"}})"),
             "scenes/s.json: /floor/colour: expected a colour \"#RRGGBB\" or [r, g, b] in [0, 1]");
-  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "props": [{"scale": 2}]})"), "scenes/s.json: /props/0/obj: expected the prop's OBJ file (a path)");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "props": [{"scale": 2}]})"),
+            "scenes/s.json: /props/0/obj: expected the prop's OBJ file (a path)");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "props": [3]})"), "scenes/s.json: /props/0: expected an object { ... }");
-  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "image": {"spp": 2.5}})"), "scenes/s.json: /image/spp: expected a whole number in [1, 4096]");
-  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"outline": "yes"}})"), "scenes/s.json: /style/outline: expected true or false");
-  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "lights": {"key": {"colour": 1}}})"), "scenes/s.json: /lights/key/colour: unknown key");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "image": {"spp": 2.5}})"),
+            "scenes/s.json: /image/spp: expected a whole number in [1, 4096]");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"outline": "yes"}})"),
+            "scenes/s.json: /style/outline: expected true or false");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "lights": {"key": {"colour": 1}}})"),
+            "scenes/s.json: /lights/key/colour: unknown key");
 }
 
 TEST(SceneFile, TheBundledScenesParse) {
@@ -172,9 +189,9 @@ namespace {
 
 TEST(KeepProportions, TheMissingSideFollowsTheProportionRoundedAndClamped) {
   EXPECT_EQ(keep_proportions(640, 0, {1280, 720}), std::make_pair(640, 360));
-  EXPECT_EQ(keep_proportions(0, 100, {1280, 720}), std::make_pair(178, 100));  // 177.8 rounds up
-  EXPECT_EQ(keep_proportions(10, 0, {1280, 72}), std::make_pair(10, 8));       // never below 8
-  EXPECT_EQ(keep_proportions(16384, 0, {1, 4}).second, 16384);                  // nor over the limit
+  EXPECT_EQ(keep_proportions(0, 100, {1280, 720}), std::make_pair(178, 100));    // 177.8 rounds up
+  EXPECT_EQ(keep_proportions(10, 0, {1280, 72}), std::make_pair(10, 8));         // never below 8
+  EXPECT_EQ(keep_proportions(16384, 0, {1, 4}).second, 16384);                   // nor over the limit
   EXPECT_EQ(keep_proportions(300, 200, {1280, 720}), std::make_pair(300, 200));  // both given
   EXPECT_EQ(keep_proportions(0, 0, {1280, 720}), std::make_pair(0, 0));
 }

@@ -1,8 +1,7 @@
 // The comparison baselines: uniform sampling, curve simplification and k-medoids.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <vector>
 

@@ -1,8 +1,7 @@
 // The paper's selection (Eq. 6-8): known answers, the hierarchy, priors, weights, stopping, the
 // automatic windows, degenerate curves and every refused request.
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 #include <numbers>
 #include <vector>
 
@@ -255,9 +254,9 @@ TEST(ExtremePoints, AutomaticDeltaIsTheFirstCandidateThatHalvesTheArcLength) {
 }
 
 TEST(ExtremePoints, AutomaticGammaIsDeltaWithAFloorInSeconds) {
-  EXPECT_DOUBLE_EQ(automatic_gamma(6.0, kFrameTime), 6.0);        // delta
-  EXPECT_DOUBLE_EQ(automatic_gamma(1.0, kFrameTime), 3.0);        // 0.1 s
-  EXPECT_DOUBLE_EQ(automatic_gamma(1.0, 1.0 / 120), 12.0);        // the floor is in seconds
+  EXPECT_DOUBLE_EQ(automatic_gamma(6.0, kFrameTime), 6.0);  // delta
+  EXPECT_DOUBLE_EQ(automatic_gamma(1.0, kFrameTime), 3.0);  // 0.1 s
+  EXPECT_DOUBLE_EQ(automatic_gamma(1.0, 1.0 / 120), 12.0);  // the floor is in seconds
 
   const Ranking r = select_key_poses(three_bumps(), poses(3));
   EXPECT_DOUBLE_EQ(r.delta, automatic_delta(three_bumps(), kFrameTime));
@@ -333,9 +332,7 @@ TEST(ExtremePoints, SameInputSameBytesWhateverTheThreads) {
 
 TEST(ExtremePoints, RefusesWhatCannotBeDone) {
   const Eigen::MatrixXd c = three_bumps();
-  const auto refused = [&](SelectionOptions o) {
-    EXPECT_THROW(select_key_poses(c, o), InputError);
-  };
+  const auto refused = [&](SelectionOptions o) { EXPECT_THROW(select_key_poses(c, o), InputError); };
   refused(poses(0));  // neither poses nor threshold
   refused(poses(-1));
   refused(poses(301));

@@ -1,7 +1,6 @@
 #include "util/error.h"
 
 #include <gtest/gtest.h>
-
 #include <string>
 
 namespace synopsis {

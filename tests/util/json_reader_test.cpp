@@ -1,8 +1,7 @@
 #include "util/json_reader.h"
 
-#include <gtest/gtest.h>
-
 #include <functional>
+#include <gtest/gtest.h>
 #include <map>
 
 #include "util/error.h"
@@ -26,13 +25,15 @@ TEST(JsonReader, KeysInMessagesAreEscapedPointerTokens) {
   const auto nothing = [](const JsonObject&) {};
   EXPECT_EQ(json_error(R"({"a/b~c": 1})", nothing), "f.json: /a~1b~0c: unknown key");
   EXPECT_EQ(json_error("{\"line\\nbreak\": 1}", nothing), "f.json: /line?break: unknown key");
-  EXPECT_EQ(json_error("{\"" + std::string(100, 'k') + "\": 1}", nothing), "f.json: /" + std::string(40, 'k') + "...: unknown key");
+  EXPECT_EQ(json_error("{\"" + std::string(100, 'k') + "\": 1}", nothing),
+            "f.json: /" + std::string(40, 'k') + "...: unknown key");
 }
 
 // Found by fuzzing: nlohmann reports a number overflow as out_of_range, not parse_error.
 TEST(JsonReader, ANumberNoDoubleHoldsIsAnInputErrorWithItsPlace) {
   const auto nothing = [](const JsonObject&) {};
-  EXPECT_EQ(json_error("{\n  \"a\": 1e400}", nothing), "f.json:2:8: not valid JSON: number overflow parsing '1e400' (a number no double holds)");
+  EXPECT_EQ(json_error("{\n  \"a\": 1e400}", nothing),
+            "f.json:2:8: not valid JSON: number overflow parsing '1e400' (a number no double holds)");
 }
 
 TEST(JsonReader, WholeNumbersNeverWrapIntoRange) {

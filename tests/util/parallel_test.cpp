@@ -1,9 +1,8 @@
 #include "util/parallel.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <atomic>
+#include <gtest/gtest.h>
 #include <mutex>
 #include <stdexcept>
 #include <utility>

@@ -2,9 +2,8 @@
 // that it stays silent unless its stream is a terminal.
 #include "util/progress.h"
 
-#include <gtest/gtest.h>
-
 #include <cstdio>
+#include <gtest/gtest.h>
 #include <string>
 #include <thread>
 #include <vector>
@@ -44,7 +43,8 @@ TEST(Progress, LineShowsCountsBarShareAndEstimate) {
   // 7 of 11 in 42 s: 6 s an item, 4 left, 24 s.
   const std::string line = progress_line(7, 11, 42.0, "lib/cmu_02_01_walk.bvh", 100);
   EXPECT_EQ(line, " 7/11 [###################-----------]  63%  00:42 elapsed, 00:24 left  lib/cmu_02_01_walk.bvh");
-  EXPECT_EQ(progress_line(11, 11, 66.0, "", 100), "11/11 [##############################] 100%  01:06 elapsed, 00:00 left");
+  EXPECT_EQ(progress_line(11, 11, 66.0, "", 100),
+            "11/11 [##############################] 100%  01:06 elapsed, 00:00 left");
 }
 
 TEST(Progress, LineFitsTheWidthAndKeepsTheLabelsEnd) {

@@ -1,8 +1,7 @@
 #include "util/srgb.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+#include <gtest/gtest.h>
 
 namespace synopsis {
 namespace {

@@ -1,9 +1,8 @@
 #include "util/text_scanner.h"
 
+#include <fstream>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-
-#include <fstream>
 
 #include "test_paths.h"
 #include "util/error.h"
