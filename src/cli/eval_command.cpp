@@ -71,39 +71,22 @@ void run_eval(const EvalCommand& cmd) {
   std::map<KeyPoseMethod, int> total_hits;
   int total_moments = 0;
   double total_random = 0;
+  KeyPoseOptions options = cmd.key_poses;
+  options.aspects = cmd.analysis.resolve();
   for (const AnnotatedClip& a : notes.clips) {
     if (cmd.split != "all" && a.split != cmd.split) continue;
-    const Clip clip = load_clip(a.clip);
-    std::vector<double> moment_times;
-    for (const AnnotatedMoment& m : a.moments) moment_times.push_back(m.frame * clip.motion.frame_time);
-    const int k = static_cast<int>(a.moments.size()) + 2;
-    nlohmann::json row = {{"clip", a.clip}, {"split", a.split}, {"moments", a.moments.size()}, {"k", k}};
+    const ClipScore score = score_clip(a, methods, options, tolerance);
+    nlohmann::json row = {{"clip", a.clip}, {"split", a.split}, {"moments", a.moments.size()}, {"k", score.k}};
     std::map<KeyPoseMethod, Cell> cells;
-    std::vector<double> analysis_times;
-    for (KeyPoseMethod m : methods) {
-      KeyPoseOptions options = cmd.key_poses;
-      options.method = m;
-      if (!method_uses(m, MethodSetting::kDims)) options.embedding.dims = 0;
-      if (!method_uses(m, MethodSetting::kSelection)) options.delta_seconds = options.gamma_seconds = 0.0;
-      options.aspects = cmd.analysis.resolve();
-      options.selection.poses = k;
-      const auto start = std::chrono::steady_clock::now();
-      const KeyPoseResult r = find_key_poses(clip, options);
-      Cell& cell = cells[m];
-      cell.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      std::vector<double> picks;
-      for (const KeyPose& p : r.poses) picks.push_back(p.time);
-      cell.hits = matched_moments(picks, moment_times, tolerance);
-      if (r.embedding.stress.overall) cell.stress = *r.embedding.stress.overall;
-      if (analysis_times.empty())
-        for (int f : r.aspects.frames) analysis_times.push_back(f * clip.motion.frame_time);
-      total_hits[m] += cell.hits;
-      row["methods"][key_pose_method_name(m)] = {
-          {"hits", cell.hits},
-          {"stress", cell.stress >= 0 ? nlohmann::json(cell.stress) : nlohmann::json(nullptr)},
-          {"seconds", cell.seconds}};
+    for (const MethodScore& m : score.methods) {
+      cells[m.method] = {m.hits, m.stress.value_or(-1.0), m.seconds};
+      total_hits[m.method] += m.hits;
+      row["methods"][key_pose_method_name(m.method)] = {
+          {"hits", m.hits},
+          {"stress", m.stress ? nlohmann::json(*m.stress) : nlohmann::json(nullptr)},
+          {"seconds", m.seconds}};
     }
-    const double chance = random_matched_moments(analysis_times, moment_times, k, tolerance);
+    const double chance = score.random;
     row["random"] = chance;
     total_random += chance;
     total_moments += static_cast<int>(a.moments.size());

@@ -1,6 +1,7 @@
 #include "pipeline/evaluation.h"
 
 #include <algorithm>
+#include <chrono>
 #include <climits>
 #include <cmath>
 #include <filesystem>
@@ -88,6 +89,37 @@ double random_matched_moments(const std::vector<double>& analysis_times, const s
     total += matched_moments(picks, moments, tolerance);
   }
   return total / draws;
+}
+
+ClipScore score_clip(const AnnotatedClip& a, const std::vector<KeyPoseMethod>& methods, const KeyPoseOptions& options,
+                     double tolerance) {
+  const Clip clip = load_clip(a.clip);
+  std::vector<double> moment_times;
+  for (const AnnotatedMoment& m : a.moments) moment_times.push_back(m.frame * clip.motion.frame_time);
+  ClipScore score;
+  score.k = static_cast<int>(a.moments.size()) + 2;
+  std::vector<double> analysis_times;
+  for (const KeyPoseMethod m : methods) {
+    KeyPoseOptions o = options;
+    o.method = m;
+    if (!method_uses(m, MethodSetting::kDims)) o.embedding.dims = 0;
+    if (!method_uses(m, MethodSetting::kSelection)) o.delta_seconds = o.gamma_seconds = 0.0;
+    o.selection.poses = score.k;
+    const auto start = std::chrono::steady_clock::now();
+    const KeyPoseResult r = find_key_poses(clip, o);
+    MethodScore cell;
+    cell.method = m;
+    cell.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::vector<double> picks;
+    for (const KeyPose& p : r.poses) picks.push_back(p.time);
+    cell.hits = matched_moments(picks, moment_times, tolerance);
+    cell.stress = r.embedding.stress.overall;
+    if (analysis_times.empty())
+      for (int f : r.aspects.frames) analysis_times.push_back(f * clip.motion.frame_time);
+    score.methods.push_back(cell);
+  }
+  score.random = random_matched_moments(analysis_times, moment_times, score.k, tolerance);
+  return score;
 }
 
 }  // namespace synopsis

@@ -12,8 +12,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "pipeline/key_poses.h"
 
 namespace synopsis {
 
@@ -46,5 +49,26 @@ int matched_moments(const std::vector<double>& pick_times, const std::vector<dou
 // (std::mt19937_64(seed)), the chance level of the table. `analysis_times` are the candidates.
 double random_matched_moments(const std::vector<double>& analysis_times, const std::vector<double>& moment_times, int k,
                               double tolerance, int draws = 200, std::uint64_t seed = 1);
+
+// One method's score on one annotated clip.
+struct MethodScore {
+  KeyPoseMethod method = KeyPoseMethod::kRmds;
+  int hits = 0;                  // moments caught one to one (matched_moments)
+  std::optional<double> stress;  // the embedding's stress-1, for the methods that embed
+  double seconds = 0.0;          // the analysis's wall time: a measurement
+};
+
+struct ClipScore {
+  int k = 0;                         // picks asked for: the clip's moments + 2
+  std::vector<MethodScore> methods;  // in the order asked
+  double random = 0.0;               // random_matched_moments over the analysed frames
+};
+
+// Every method on one annotated clip (loaded from a.clip), as the paper's Table 1 scores it:
+// k = moments + 2 picks, each method given only the settings of `options` it uses
+// (method_uses: dims, delta and gamma are dropped for the others). InputError for a clip that
+// cannot be read.
+ClipScore score_clip(const AnnotatedClip& a, const std::vector<KeyPoseMethod>& methods, const KeyPoseOptions& options,
+                     double tolerance);
 
 }  // namespace synopsis

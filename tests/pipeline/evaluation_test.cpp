@@ -1,5 +1,6 @@
 #include "pipeline/evaluation.h"
 
+#include <algorithm>
 #include <fstream>
 #include <gtest/gtest.h>
 
@@ -65,6 +66,32 @@ TEST(Annotations, TheShippedFileReads) {
     EXPECT_TRUE(c.split == "development" || c.split == "test") << c.clip;
     EXPECT_FALSE(c.moments.empty()) << c.clip;
   }
+}
+
+TEST(ScoreClip, ScoresEveryMethodWithKMomentsPlusTwoAndTheSettingsItUses) {
+  const Annotations a = read_annotations(testing::source_path("tests/annotations/cmu_key_moments.json"));
+  const auto walk = std::find_if(a.clips.begin(), a.clips.end(), [](const AnnotatedClip& c) {
+    return c.clip.find("cmu_02_01_walk") != std::string::npos;
+  });
+  ASSERT_NE(walk, a.clips.end());
+  KeyPoseOptions options;
+  options.embedding.dims = 2;  // uniform does not use it, and must not be refused for it
+  const ClipScore score = score_clip(*walk, {KeyPoseMethod::kRmds, KeyPoseMethod::kUniform}, options, a.tolerance);
+  EXPECT_EQ(score.k, static_cast<int>(walk->moments.size()) + 2);
+  ASSERT_EQ(score.methods.size(), 2u);
+  EXPECT_EQ(score.methods[0].method, KeyPoseMethod::kRmds);
+  EXPECT_TRUE(score.methods[0].stress.has_value());
+  EXPECT_FALSE(score.methods[1].stress.has_value());
+  for (const MethodScore& m : score.methods) {
+    EXPECT_GE(m.hits, 0);
+    EXPECT_LE(m.hits, static_cast<int>(walk->moments.size()));
+  }
+  EXPECT_GT(score.random, 0.0);
+  EXPECT_LE(score.random, static_cast<double>(walk->moments.size()));
+  // The same clip scores the same (seconds aside).
+  const ClipScore again = score_clip(*walk, {KeyPoseMethod::kRmds, KeyPoseMethod::kUniform}, options, a.tolerance);
+  EXPECT_EQ(again.methods[0].hits, score.methods[0].hits);
+  EXPECT_EQ(again.random, score.random);
 }
 
 }  // namespace
