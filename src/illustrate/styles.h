@@ -1,8 +1,9 @@
 // styles.h — the style renderers run_render_job dispatches to (render_job.h describes what each
 // style shows). Internal to the illustrate stage.
 //
-//   render_one_picture  plain, strobe, expanded, thumbnail: one picture of one clip (also each
-//                       view of the segments style, on its part of the clip)   one_picture.cpp
+//   render_picture_page plain, strobe, expanded, thumbnail: one picture of one clip
+//                       (render_one_picture; also each view of the segments style, on its
+//                       part of the clip)                                         one_picture.cpp
 //   render_pose_panels  strip, rows, panels: one pose a panel                  panel_styles.cpp
 //   render_segments     segments: one strobe a part of the clip, and a map    segments_style.cpp
 #pragma once
@@ -20,7 +21,6 @@
 
 namespace synopsis {
 
-// What every style needs besides the clip and its request.
 // The final renders' pixels done, for a JobProgress: a style says how many it will render
 // (expect) before it starts; probes are not counted.
 class PixelTally {
@@ -41,6 +41,7 @@ class PixelTally {
   std::atomic<std::int64_t> total_{1};
 };
 
+// What every style needs besides the clip and its request.
 struct StyleInputs {
   const Rig& rig;
   const MaterialLibrary& materials;
