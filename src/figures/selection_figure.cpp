@@ -40,20 +40,13 @@ StickView view_of(const Clip& clip, const std::vector<KeyPose>& poses) {
   const Motion& m = clip.motion;
   int first = poses.front().frame, last = first;
   for (const KeyPose& p : poses) first = std::min(first, p.frame), last = std::max(last, p.frame);
-  std::vector<Eigen::Vector3f> path;
-  Eigen::Vector3d facing = Eigen::Vector3d::Zero();
-  for (int f = first; f <= last; ++f) {
-    path.push_back(m.translation(f, 0).cast<float>());
-    facing += m.rotation(f, 0) * Eigen::Vector3d::UnitZ();
-  }
-  facing.y() = 0;
-  if (facing.norm() <= 1e-9) facing = Eigen::Vector3d::UnitZ();
+  const RootSpan span = root_span(m, first, last);
   double low = std::numeric_limits<double>::infinity(), high = -low;
   for (const KeyPose& p : poses)
     for (const Eigen::Vector3d& q : forward_kinematics(clip.skeleton, m, p.frame).positions)
       low = std::min(low, q.y()), high = std::max(high, q.y());
   const double min_travel = FramingRequest{}.min_travel * (high - low);
-  const MotionAxis axis = motion_axis(path, Eigen::Vector3d::UnitY(), facing.normalized(), min_travel);
+  const MotionAxis axis = motion_axis(span.path, Eigen::Vector3d::UnitY(), span.facing, min_travel);
   return {axis.axis, Eigen::Vector3d::UnitY()};
 }
 

@@ -64,13 +64,9 @@ FramingRequest strobe_framing(const Clip& clip, const std::vector<KeyPose>& pose
     request.points.insert(request.points.end(), m.positions.begin(), m.positions.end());
   int first = poses.front().frame, last = first;
   for (const KeyPose& p : poses) first = std::min(first, p.frame), last = std::max(last, p.frame);
-  Eigen::Vector3d facing = Eigen::Vector3d::Zero();
-  for (int f = first; f <= last; ++f) {
-    request.trajectory.push_back(clip.motion.translation(f, 0).cast<float>());
-    facing += clip.motion.rotation(f, 0) * Eigen::Vector3d::UnitZ();
-  }
-  facing.y() = 0.0;
-  if (facing.norm() > 1e-9) request.facing = facing.normalized().cast<float>();
+  RootSpan span = root_span(clip.motion, first, last);
+  request.trajectory = std::move(span.path);
+  request.facing = span.facing.cast<float>();
   request.up = c.up.cast<float>();
   request.elevation = static_cast<float>(c.elevation);
   request.margin = static_cast<float>(c.margin);

@@ -38,6 +38,18 @@ void check_request(const FramingRequest& r) {
 
 }  // namespace
 
+RootSpan root_span(const Motion& motion, int first, int last) {
+  RootSpan span;
+  Eigen::Vector3d facing = Eigen::Vector3d::Zero();
+  for (int f = first; f <= last; ++f) {
+    span.path.push_back(motion.translation(f, 0).cast<float>());
+    facing += motion.rotation(f, 0) * Eigen::Vector3d::UnitZ();
+  }
+  facing.y() = 0.0;
+  if (facing.norm() > 1e-9) span.facing = facing.normalized();
+  return span;
+}
+
 MotionAxis motion_axis(std::span<const Eigen::Vector3f> trajectory, const Vec3& up, const Vec3& facing,
                        double min_travel_length) {
   // Any orthonormal pair spanning the floor plane.

@@ -38,6 +38,7 @@
 #include <span>
 #include <vector>
 
+#include "motion/motion.h"
 #include "render/camera.h"
 
 namespace synopsis {
@@ -63,6 +64,15 @@ struct Framing {
 };
 
 Framing frame_motion(const FramingRequest& request);
+
+// The root's path over frames [first, last] of `motion`, and the root's mean facing on the floor
+// (its +z turned, summed over the span, y dropped, normalised; +z if it cancels): the trajectory
+// and facing a picture of that span is framed by (strobe.h) and a pose sheet drawn by.
+struct RootSpan {
+  std::vector<Eigen::Vector3f> path;
+  Eigen::Vector3d facing = Eigen::Vector3d::UnitZ();
+};
+RootSpan root_span(const Motion& motion, int first, int last);
 
 // Steps 1 and 2 alone, for pictures that are not rendered (pose sheets): the motion axis of a
 // root trajectory, given `min_travel_length`, the travel below which `facing` is used (frame_motion
