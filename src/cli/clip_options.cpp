@@ -1,5 +1,7 @@
 #include "cli/clip_options.h"
 
+#include <iostream>
+
 #include "util/parallel.h"
 
 namespace synopsis::cli {
@@ -19,12 +21,20 @@ CLI::Validator up_to_limit(int low, Limit which) {
 
 const CLI::Range kScaleRange(1e-6, 1e6);
 
+const char* const kUpHelp = "The file's up axis: auto (read from the motion), y or z";
+
+const CLI::IsMember& up_choices() {
+  static const CLI::IsMember choices({"auto", "y", "z"});
+  return choices;
+}
+
 void ClipOptions::add_to(CLI::App* command) {
   command->add_option("CLIP", path, "Motion clip: a .bvh file, or an .amc file with its .asf beside it")->required();
   command->add_option("--asf", load.asf_path, "Skeleton (.asf) for an .amc clip, if not found beside it");
   command->add_option("--scale", load.scale, "Multiply every length by this factor")
       ->check(kScaleRange)
       ->capture_default_str();
+  command->add_option("--up", up, kUpHelp)->check(up_choices())->capture_default_str();
   command->add_option("--threads", threads, "Worker threads (0 = all cores); results do not depend on it")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -32,7 +42,11 @@ void ClipOptions::add_to(CLI::App* command) {
 
 Clip ClipOptions::load_clip() const {
   set_thread_count(threads);
-  return synopsis::load_clip(path, load);
+  LoadOptions with_up = load;
+  with_up.up = up_axis_named(up);
+  Clip clip = synopsis::load_clip(path, with_up);
+  for (const std::string& w : clip.warnings) std::cerr << "warning: " << w << "\n";
+  return clip;
 }
 
 void AnalysisOptions::add_to(CLI::App* command) {

@@ -17,12 +17,17 @@ CLI::Validator up_to_limit(int low, Limit which);
 // A length scale as scene files allow it: [1e-6, 1e6].
 extern const CLI::Range kScaleRange;
 
+// --up's help and choices, shared by every command that loads a clip.
+extern const char* const kUpHelp;
+const CLI::IsMember& up_choices();
+
 struct ClipOptions {
   std::string path;
   LoadOptions load;
+  std::string up = "auto";
   int threads = 0;
 
-  // CLIP, --asf, --scale, --threads.
+  // CLIP, --asf, --scale, --up, --threads.
   void add_to(CLI::App* command);
   // Applies --threads and loads the clip (InputError on bad files).
   Clip load_clip() const;

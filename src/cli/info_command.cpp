@@ -14,6 +14,17 @@ namespace {
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
+// "+z", "-y": the file's up axis as the flag --up names it.
+std::string axis_name(const Eigen::Vector3d& up) {
+  int axis = 0;
+  up.cwiseAbs().maxCoeff(&axis);
+  return std::string(up[axis] < 0 ? "-" : "+") + "xyz"[axis];
+}
+
+void print_height(const char* label, double height, const Convention& c) {
+  std::cout << label << height << " units = " << height * c.metres_per_unit << " m\n";
+}
+
 void run_info(const ClipOptions& options, bool json) {
   const Clip clip = options.load_clip();
   const ClipSummary s = summarize(clip);
@@ -32,7 +43,11 @@ void run_info(const ClipOptions& options, bool json) {
     out["reference_frame"] = s.reference_frame ? nlohmann::json(*s.reference_frame) : nlohmann::json(nullptr);
     out["bbox"] = {vec(s.bbox_min), vec(s.bbox_max)};
     out["rest_height"] = s.rest_height;
-    out["units"] = {{"guess", s.units.name}, {"metres_per_unit", s.units.metres_per_unit}};
+    const Convention& c = clip.convention;
+    out["up"] = {{"file_axis", axis_name(c.file_up)}, {"detected", c.up_detected}};
+    out["standing_height"] = c.standing_height;
+    out["units"] = {{"guess", c.units.name}, {"metres_per_unit", c.metres_per_unit}};
+    out["rest_frame"] = c.rest_frame >= 0 ? nlohmann::json(c.rest_frame) : nlohmann::json(nullptr);
     std::cout << out.dump(2) << "\n";
     return;
   }
@@ -48,9 +63,17 @@ void run_info(const ClipOptions& options, bool json) {
                     : std::string("none"))
             << "\n"
             << "bounding box:    [" << s.bbox_min.transpose() << "] .. [" << s.bbox_max.transpose() << "]\n"
-            << "rest height:     " << s.rest_height << " units";
-  if (s.units.metres_per_unit > 0) std::cout << " = " << s.rest_height * s.units.metres_per_unit << " m";
-  std::cout << "\nunits (guess):   " << s.units.name << "\n"
+            << "up:              " << axis_name(clip.convention.file_up) << " in the file ("
+            << (clip.convention.up_detected ? "detected; --up sets it" : "as --up says") << "), turned to +y\n"
+            << "rest pose:       "
+            << (clip.convention.rest_frame >= 0
+                    ? "the file's is not a body; rebased on frame " + std::to_string(clip.convention.rest_frame)
+                    : std::string("the file's"))
+            << "\n";
+  print_height("rest height:     ", s.rest_height, clip.convention);
+  print_height("standing height: ", clip.convention.standing_height, clip.convention);
+  std::cout << "units (guess):   " << clip.convention.units.name
+            << (clip.convention.units.metres_per_unit > 0 ? "" : " (taken as a person 1.75 m tall)") << "\n"
             << "joints:          " << clip.skeleton.joint_count() << " + " << clip.skeleton.end_sites.size()
             << " end sites\n";
   for (int j = 0; j < clip.skeleton.joint_count(); ++j) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <tuple>
@@ -31,7 +32,7 @@ namespace {
 struct RenderCommand {
   std::string input;
   AnalysisOptions analysis;
-  std::string asf, method, style, layout, rig_mesh, rig_map, output, report, obj;
+  std::string asf, up, method, style, layout, rig_mesh, rig_map, output, report, obj;
   std::optional<double> scale;
   std::optional<int> poses, width, height, spp, seed, segments;
   std::vector<int> rows, priors;
@@ -47,6 +48,7 @@ SceneSpec scene_of(const RenderCommand& cmd) {
   else s.clip = cmd.input;
   if (!cmd.asf.empty()) s.asf = cmd.asf;
   if (cmd.scale) s.scale = *cmd.scale;
+  if (!cmd.up.empty()) s.up = cmd.up;
   if (!cmd.method.empty()) s.selection.method = cmd.method;
   if (!cmd.style.empty()) s = with_style(std::move(s), *find_style(cmd.style));
   if (cmd.poses) s.selection.poses = *cmd.poses;
@@ -100,6 +102,7 @@ void run_render(RenderCommand& cmd) {
                        [&bar](double share) { bar.set_done(static_cast<int>(share * 1000.0)); });
   }
 
+  for (const std::string& w : r.clip.warnings) std::cerr << "warning: " << w << "\n";
   write_page(scene.output, r.page, picture_metadata(r, r.clip.path));
   if (!cmd.obj.empty()) {
     std::vector<ObjGroup> groups;
@@ -167,6 +170,7 @@ void add_render_command(CLI::App& app) {
                 "Embree's widest kernels for this CPU: faster, but the bytes may differ a little from another CPU's");
   cmd->add_option("--asf", state->asf, "Skeleton (.asf) for an .amc clip, if not found beside it");
   cmd->add_option("--scale", state->scale, "Multiply every length of the clip by this factor")->check(kScaleRange);
+  cmd->add_option("--up", state->up, std::string(kUpHelp) + " (default auto)")->check(up_choices());
   cmd->add_option("--threads", state->threads, "Worker threads (0 = all cores); the output does not depend on it")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

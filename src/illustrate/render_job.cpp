@@ -79,6 +79,7 @@ RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspec
   LoadOptions load;
   load.scale = spec.scale;
   load.asf_path = spec.asf;
+  load.up = up_axis_named(spec.up);
   r.clip = load_clip(spec.clip, load);
   const MaterialLibrary materials = spec.materials.empty() ? default_materials() : read_material_file(spec.materials);
   const std::vector<TriangleMesh> props = load_props(spec);

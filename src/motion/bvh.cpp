@@ -32,7 +32,7 @@ class BvhParser {
   BvhData parse() {
     parse_hierarchy();
     parse_motion();
-    return {std::move(skeleton_), std::move(motion_)};
+    return {std::move(skeleton_), std::move(motion_), std::move(warnings_)};
   }
 
  private:
@@ -184,9 +184,19 @@ class BvhParser {
       }
       store_frame(f, values);
     }
+    // Exporters that write one line more than they declare exist (OptiTrack Arena); three.js and
+    // Blender read what the header declares, and so does this, saying so.
     const Token extra = in_.next();
-    if (!extra.at_end())
-      in_.fail(extra, "more frame lines than " + declared + " declares; expected the end of the file");
+    if (extra.at_end()) return;
+    long lines = 1;
+    for (long line = extra.line; true;) {
+      const Token t = in_.next();
+      if (t.at_end()) break;
+      if (t.line != line) ++lines, line = t.line;
+    }
+    warnings_.push_back(InputError::format(in_.file(), extra.line, 0,
+                                           "ignored " + counted(lines, "line") + " after the frames that " + declared +
+                                               " declares"));
   }
 
   // Names the line only: the problem is the line as a whole.
@@ -213,7 +223,7 @@ class BvhParser {
       const JointChannels& jc = channels_[j];
       for (int k = 0; k < jc.count; ++k, ++c) {
         const int axis = jc.channels[k] % 3;
-        if (jc.channels[k] < 3) translation[axis] += scale_ * values[c];
+        if (jc.channels[k] < 3) translation[axis] = scale_ * values[c];
         else
           rotation *= Eigen::Quaterniond(Eigen::AngleAxisd(values[c] * kRadiansPerDegree, Eigen::Vector3d::Unit(axis)));
       }
@@ -231,6 +241,7 @@ class BvhParser {
   std::unordered_map<std::string_view, long> first_line_;  // joint name -> line, to refuse duplicates
   int channel_count_ = 0;                                  // values per frame line
   Motion motion_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace

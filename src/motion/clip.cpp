@@ -62,6 +62,7 @@ Clip load_clip(const std::string& path, const LoadOptions& options) {
     clip.skeleton_path = path;
     clip.skeleton = std::move(data.skeleton);
     clip.motion = std::move(data.motion);
+    clip.warnings = std::move(data.warnings);
   } else if (ext == ".amc") {
     // The motion is read first so that a missing .amc is reported as missing, not as skeletonless.
     const std::string amc = read_text_file(path);
@@ -74,6 +75,7 @@ Clip load_clip(const std::string& path, const LoadOptions& options) {
   } else {
     throw InputError(path, 0, 0, "expected a .bvh or .amc file");
   }
+  clip.convention = settle_convention(options.up, &clip.skeleton, &clip.motion);
   return clip;
 }
 

@@ -2,8 +2,8 @@
 //
 // Every joint's local transform is translation(f, j) then rotation(f, j): a point p in joint j's
 // frame sits at translation + rotation * p in its parent's frame. translation is the skeleton's
-// rest offset plus any position channels (for the root: its position in the world), so joints
-// without position channels simply repeat their offset. Rotations are unit quaternions.
+// rest offset with any position channels in place of its coordinates (for the root: its position
+// in the world), so joints without position channels simply repeat their offset. Rotations are unit quaternions.
 // Frames are every frame of the file's motion section, numbered from 0 as in the file; a leading
 // reference pose (see reference_frame.h) is kept here and skipped later by the analysis.
 #pragma once

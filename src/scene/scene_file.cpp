@@ -41,6 +41,7 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   s.clip = relative_to(file, root.string("clip", ""));
   s.asf = relative_to(file, root.string("asf", ""));
   s.scale = root.number("scale", 1.0, 1e-6, 1e6);
+  s.up = root.choice("up", s.up, {"auto", "y", "z"});
 
   const JsonObject sel = root.object("selection");
   if (sel.has("poses")) s.selection.poses = sel.integer("poses", 0, 1, 64);

@@ -7,6 +7,7 @@
 //   {
 //     "clip": "clips/walk.bvh",              BVH, or AMC with its ASF beside it or given as "asf"
 //     "asf": null, "scale": 1,
+//     "up": "auto",                          the file's up axis: auto (from the motion), y or z
 //     "selection": {"poses": null,           the style's own: 7, thumbnail 3, segments 4 a view,
 //                                            rows the largest row, panels the layout's panels
 //                   "method": "pose", "dims": 0, "priors": [],               file frames
@@ -140,6 +141,7 @@ struct SceneSpec {
   std::string file;  // the scene file itself; empty for the defaults
   std::string clip, asf;
   double scale = 1.0;
+  std::string up = "auto";  // the clip's up axis: auto, y or z (motion/convention.h)
   SelectionSpec selection;
   RigSpec rig;
   CameraSpec camera;

@@ -15,6 +15,7 @@
 namespace synopsis {
 namespace {
 
+using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 
 // Every joint with a different channel order: ZXY with the positions after the rotations on the
@@ -97,7 +98,8 @@ Eigen::Quaterniond quarter_turn(const Eigen::Vector3d& axis) {
 }
 
 // Frame 0 by hand. Hips: Rz Rx Ry (90 degrees each) maps x->-x, y->z, z->y. Chest: Ry Rz maps
-// (6,2,0) (Arm's offset plus its position channels) to (0,6,2) and Arm's Rz then (0,-3,0) to (0,3,0).
+// (1,2,0) (Arm's position channels in place of its offset's x and y) to (0,1,2), and Arm's Rz
+// then (0,-3,0) to (0,3,0).
 TEST(Bvh, ChannelOrdersComposeInListedOrder) {
   const BvhData data = parse_bvh(kGood, "t.bvh");
   ASSERT_EQ(data.skeleton.names, (std::vector<std::string>{"Hips", "Chest", "Arm"}));
@@ -108,18 +110,20 @@ TEST(Bvh, ChannelOrdersComposeInListedOrder) {
   const WorldPose pose = forward_kinematics(data.skeleton, data.motion, 0);
   expect_near(pose.positions[0], {1, 2, 3});
   expect_near(pose.positions[1], {1, 2, 13});
-  expect_near(pose.positions[2], {1, 4, 19});
-  expect_near(pose.end_sites[0], {1, 4, 22});
+  expect_near(pose.positions[2], {1, 4, 14});
+  expect_near(pose.end_sites[0], {1, 4, 17});
 
   const Eigen::Vector3d x = Eigen::Vector3d::UnitX(), y = Eigen::Vector3d::UnitY(), z = Eigen::Vector3d::UnitZ();
   EXPECT_LT(data.motion.rotation(0, 0).angularDistance(quarter_turn(z) * quarter_turn(x) * quarter_turn(y)), 1e-12);
   EXPECT_LT(data.motion.rotation(0, 1).angularDistance(quarter_turn(y) * quarter_turn(z)), 1e-12);
-  expect_near(data.motion.translation(0, 2), {6, 2, 0});  // OFFSET plus the position channels
+  expect_near(data.motion.translation(0, 2), {1, 2, 0});  // the position channels replace the OFFSET's x, y
 
-  const WorldPose rest = forward_kinematics(data.skeleton, data.motion, 1);
-  expect_near(rest.positions[1], {0, 10, 0});
-  expect_near(rest.positions[2], {5, 10, 0});
-  expect_near(rest.end_sites[0], {5, 7, 0});
+  // Frame 1: every channel 0, so Arm sits at its parent's origin, not at its offset.
+  const WorldPose zero = forward_kinematics(data.skeleton, data.motion, 1);
+  expect_near(zero.positions[1], {0, 10, 0});
+  expect_near(zero.positions[2], {0, 10, 0});
+  expect_near(zero.end_sites[0], {0, 7, 0});
+  expect_near(rest_pose(data.skeleton).positions[2], {5, 10, 0});
 }
 
 TEST(Bvh, EndSitesHangOffTheirJoint) {
@@ -208,9 +212,15 @@ TEST(BvhErrors, TruncatedMotion) {
             "t.bvh:25:1: expected 2 frame lines as 'Frames: 2' (line 22) declares, found 1");
 }
 
+TEST(BvhParse, LinesPastTheDeclaredFramesAreIgnoredWithOneWarning) {
+  const BvhData one = parse_bvh(with_line(22, "Frames: 1"), "t.bvh");
+  EXPECT_EQ(one.motion.frame_count, 1);
+  EXPECT_THAT(one.warnings,
+              ElementsAre("t.bvh:25: ignored 1 line after the frames that 'Frames: 1' (line 22) declares"));
+  EXPECT_TRUE(parse_bvh(kGood, "t.bvh").warnings.empty());
+}
+
 TEST(BvhErrors, FrameCountDisagreesWithTheData) {
-  EXPECT_EQ(parse_error(with_line(22, "Frames: 1")),
-            "t.bvh:25:1: more frame lines than 'Frames: 1' (line 22) declares; expected the end of the file");
   EXPECT_EQ(
       parse_error(first_lines(23)),
       "t.bvh:22:9: Frames: 2 disagrees with the data: the rest of the file holds at most 0 frame lines of 12 values");
