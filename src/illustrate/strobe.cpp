@@ -28,16 +28,17 @@ float lowest(const TriangleMesh& mesh) {
 
 float strobe_floor_height(const Clip& clip, const std::vector<KeyPose>& poses,
                           const std::vector<TriangleMesh>& meshes) {
-  const std::vector<Eigen::Vector3d> joints = joint_positions(clip.skeleton, clip.motion);
+  // The feet's floor, less how far the mesh reaches below the key poses' lowest joint (the sole).
   const int j = clip.skeleton.joint_count();
-  double clip_low = std::numeric_limits<double>::infinity(), key_low = clip_low;
+  double key_low = std::numeric_limits<double>::infinity();
   float mesh_low = std::numeric_limits<float>::infinity();
-  for (size_t i = 0; i < joints.size(); ++i) clip_low = std::min(clip_low, joints[i].y());
+  WorldPose pose;
   for (size_t k = 0; k < poses.size(); ++k) {
-    for (int b = 0; b < j; ++b) key_low = std::min(key_low, joints[static_cast<size_t>(poses[k].frame * j + b)].y());
+    forward_kinematics(clip.skeleton, clip.motion, poses[k].frame, &pose);
+    for (int b = 0; b < j; ++b) key_low = std::min(key_low, pose.positions[b].y());
     mesh_low = std::min(mesh_low, lowest(meshes[k]));
   }
-  return static_cast<float>(clip_low - (key_low - static_cast<double>(mesh_low)));
+  return static_cast<float>(floor_height(clip.skeleton, clip.motion) - (key_low - static_cast<double>(mesh_low)));
 }
 
 namespace {

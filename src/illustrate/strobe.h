@@ -6,9 +6,10 @@
 //   poses    the rig posed at each key pose's file frame (in parallel), one instance each, in
 //            rank order: instance i is rank i + 1, Instance::id = the file frame. Props follow
 //            the poses (id -1, rank 0) and are left out of the report.
-//   floor    at the lowest point the body reaches in the clip: the clip's lowest joint over all
-//            frames, less how far the mesh reaches below its lowest joint in the key poses. So
-//            a strobe of airborne poses still stands them above the right floor. With an alpha
+//   floor    where the feet stand (motion/convention.h floor_height: the 10th percentile of the
+//            frames' lowest joints), less how far the mesh reaches below its lowest joint in the
+//            key poses. So a strobe of airborne poses still stands them above the right floor, and
+//            one frame that dips (a kneel, a toe through the floor) does not lift all the others. With an alpha
 //            image the floor is a shadow catcher: only its shadows are drawn.
 //   camera   fixed when the scene gives eye and target; otherwise framing.h: perpendicular to
 //            the principal axis of the root's path over the shown span (first to last key

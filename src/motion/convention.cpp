@@ -117,6 +117,15 @@ Vector3d detect_up(const Skeleton& skeleton, const Motion& motion) {
   return (sum[axis] > 0 ? 1.0 : -1.0) * Vector3d::Unit(axis);
 }
 
+double floor_height(const Skeleton& skeleton, const Motion& motion) {
+  if (motion.frame_count == 0) return 0.0;
+  const std::vector<Vector3d> joints = joint_positions(skeleton, motion);
+  const size_t n = static_cast<size_t>(skeleton.joint_count());
+  std::vector<double> lowest(static_cast<size_t>(motion.frame_count), std::numeric_limits<double>::infinity());
+  for (size_t i = 0; i < joints.size(); ++i) lowest[i / n] = std::min(lowest[i / n], joints[i].y());
+  return percentile(std::move(lowest), 0.1);
+}
+
 void turn_clip(const Quaterniond& turn, Skeleton* skeleton, Motion* motion) {
   for (Vector3d& o : skeleton->offsets) o = turn * o;
   for (EndSite& e : skeleton->end_sites) e.offset = turn * e.offset;

@@ -75,6 +75,12 @@ Eigen::Vector3d detect_up(const Skeleton& skeleton, const Motion& motion);
 // kAuto, then measures the units and rebases a rest pose that is not a body. Returns what it did.
 Convention settle_convention(UpAxis up, Skeleton* skeleton, Motion* motion);
 
+// The height the feet stand at: the 10th percentile over the frames of each frame's lowest joint
+// (end sites left out: a toe tip may pierce the floor). A kneeling frame whose toe dips, or a fall,
+// does not lift every other pose off the floor, and a clip in the air most of the time (hops)
+// still has its contact frames in its lowest tenth. Y-up; 0 for a clip without frames.
+double floor_height(const Skeleton& skeleton, const Motion& motion);
+
 // The pieces, for tests: world positions turned by `turn`; the rest pose replaced by `frame`'s.
 void turn_clip(const Eigen::Quaterniond& turn, Skeleton* skeleton, Motion* motion);
 void rebase_rest_pose(int frame, Skeleton* skeleton, Motion* motion);
