@@ -280,10 +280,26 @@ void Mannequin::plan() {
   struct Branch {
     int chain_index, joint;
   };
+  // A branch that forks into two long limbs (MakeHuman's Hips beside the spine, carrying both
+  // legs) is two branches, one per fork; what they share before it gets the plain capsules.
+  std::vector<double> reach(n, 0.0);
+  for (const EndSite& e : s_.end_sites) reach[e.joint] = std::max(reach[e.joint], e.offset.norm());
+  for (int j = n - 1; j > 0; --j)
+    reach[s_.parents[j]] = std::max(reach[s_.parents[j]], s_.offsets[j].norm() + reach[j]);
+  auto forks = [&](int joint) {
+    for (int a = joint;;) {
+      std::vector<int> long_children;
+      for (int c : children[a])
+        if (s_.offsets[c].norm() + reach[c] >= 0.25 * plan_.height) long_children.push_back(c);
+      if (long_children.size() != 1) return long_children.size() >= 2 ? long_children : std::vector<int>{joint};
+      a = long_children[0];
+    }
+  };
   std::vector<Branch> branches;
   for (size_t i = 0; i < plan_.chain.size(); ++i)
     for (int c : children[plan_.chain[i]])
-      if (i + 1 >= plan_.chain.size() || c != plan_.chain[i + 1]) branches.push_back({static_cast<int>(i), c});
+      if (i + 1 >= plan_.chain.size() || c != plan_.chain[i + 1])
+        for (int start : forks(c)) branches.push_back({static_cast<int>(i), start});
   int lowest = -1, highest = -1;
   for (const Branch& b : branches) {
     lowest = lowest < 0 ? b.chain_index : std::min(lowest, b.chain_index);

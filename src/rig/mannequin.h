@@ -8,6 +8,8 @@
 //           bones within 26% of its length are the extremity (hand, foot), the two bones before
 //           them the upper and lower limb, and any before those the girdle (collar bone, hip
 //           bone). Branches leaving the lowest branching spine joint are legs, the highest arms.
+//           A branch that forks into two children each reaching 25% of the height or more (a
+//           hip joint beside the spine that carries both legs) is one limb per fork.
 //   torso   one lofted trunk from just below the hip joints to the shoulder joints, centred on
 //           the spine (and, at the pelvis, on the hip joints, which in a CMU skeleton sit 4 cm in
 //           front of it): its half-widths come from how far apart the hips and shoulders sit,
