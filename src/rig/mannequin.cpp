@@ -597,6 +597,13 @@ void Mannequin::add_neck_and_head() {
     const int b = bone_between(plan_.chain[i], rest_.positions[plan_.chain[i + 1]]);
     if (b >= 0 && !covered_[b] && b != plan_.head_bone) add_bone_capsule(b, neck, neck);
   }
+  // A spine that goes from the joint the arms leave straight to the head's joint has no neck bone
+  // above the torso: the torso's bone is then all the neck there is, and the torso's top stops
+  // short of the chin, so it gets the neck capsule too.
+  if (plan_.top_branch >= 0 && static_cast<size_t>(plan_.top_branch) + 2 == plan_.chain.size()) {
+    const int b = bone_between(plan_.chain[plan_.top_branch], rest_.positions[plan_.chain.back()]);
+    if (b >= 0 && b != plan_.head_bone) add_bone_capsule(b, neck, neck);
+  }
   if (plan_.head_bone >= 0) covered_[plan_.head_bone] = true;
   const double a = head_.pole.norm();
   auto rigid = [&](const Vector3d&, double, std::vector<std::pair<int, double>>* out) {

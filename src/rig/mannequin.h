@@ -15,7 +15,8 @@
 //           front of it): its half-widths come from how far apart the hips and shoulders sit,
 //           with a waist and a chest between them, and a rounded-rectangle cross-section. The
 //           top slopes up towards the neck but stays below the chin.
-//   neck    capsules on the spine bones above the joint the arms leave from; the head is an
+//   neck    capsules on the spine bones above the joint the arms leave from (or, where the spine
+//           goes from it straight to the head joint, on that bone); the head is an
 //           ellipsoid hanging from the end of the spine (the crown), rigid with the last joint:
 //           13% of the height tall, or less where the crown sits close above the shoulders
 //           (CMU's ASF skeletons: 19 cm), so the chin clears them; and a small nose, or the

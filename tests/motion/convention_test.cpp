@@ -4,12 +4,12 @@
 
 #include <cmath>
 #include <numbers>
-#include <random>
 #include <string>
 
 #include "motion/clip.h"
 #include "motion/kinematics.h"
 #include "test_paths.h"
+#include "test_skeletons.h"
 #include "util/error.h"
 
 namespace synopsis {
@@ -18,45 +18,8 @@ namespace {
 using Eigen::Quaterniond;
 using Eigen::Vector3d;
 
-// A Y-up humanoid 1.7 units tall, hips at 0.9: two legs, a spine of three, two arms held down.
-Skeleton humanoid() {
-  Skeleton s;
-  auto add = [&s](const std::string& name, int parent, Vector3d offset) {
-    s.names.push_back(name), s.parents.push_back(parent), s.offsets.push_back(offset);
-    return s.joint_count() - 1;
-  };
-  const int hips = add("Hips", -1, {0, 0.9, 0});
-  for (double side : {1.0, -1.0}) {
-    const int thigh = add(side > 0 ? "LThigh" : "RThigh", hips, {0.1 * side, 0, 0});
-    const int shin = add(side > 0 ? "LShin" : "RShin", thigh, {0, -0.45, 0});
-    const int foot = add(side > 0 ? "LFoot" : "RFoot", shin, {0, -0.4, 0});
-    s.end_sites.push_back({foot, {0, -0.05, 0.15}});
-  }
-  const int spine = add("Spine", hips, {0, 0.2, 0});
-  const int chest = add("Chest", spine, {0, 0.3, 0});
-  const int head = add("Head", chest, {0, 0.15, 0});
-  s.end_sites.push_back({head, {0, 0.15, 0}});
-  for (double side : {1.0, -1.0}) {
-    const int arm = add(side > 0 ? "LArm" : "RArm", chest, {0.2 * side, 0, 0});
-    const int fore = add(side > 0 ? "LFore" : "RFore", arm, {0, -0.3, 0});
-    const int hand = add(side > 0 ? "LHand" : "RHand", fore, {0, -0.25, 0});
-    s.end_sites.push_back({hand, {0, -0.1, 0}});
-  }
-  return s;
-}
-
-// Frames of small random rotations about the rest pose, walking along +X.
-Motion wobble(const Skeleton& s, int frames, unsigned seed) {
-  Motion m(frames, s.joint_count(), 1.0 / 30);
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> angle(-0.3, 0.3);
-  for (int f = 0; f < frames; ++f)
-    for (int j = 0; j < s.joint_count(); ++j) {
-      m.translation(f, j) = s.offsets[j] + (j == 0 ? Vector3d(0.02 * f, 0, 0) : Vector3d::Zero());
-      m.rotation(f, j) = Quaterniond(Eigen::AngleAxisd(angle(rng), Vector3d(angle(rng), 1, angle(rng)).normalized()));
-    }
-  return m;
-}
+using testing::humanoid;
+using testing::wobble;
 
 double max_distance(const std::vector<Vector3d>& a, const std::vector<Vector3d>& b) {
   double d = 0;
