@@ -9,6 +9,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <tuple>
 
 #include "cli/clip_options.h"
@@ -32,13 +33,23 @@ namespace {
 struct RenderCommand {
   std::string input;
   AnalysisOptions analysis;
-  std::string asf, up, method, style, layout, rig_mesh, rig_map, output, report, obj;
+  std::string asf, up, method, style, layout, rig_mesh, rig_map, output, report, obj, obj_units = "metres";
   std::optional<double> scale;
   std::optional<int> poses, width, height, spp, seed, segments;
   std::vector<int> rows, priors;
   int threads = 0;
   bool no_outline = false, alpha = false, trajectory = false, arrow = false, native_kernels = false;
 };
+
+// --obj-units: metres (Blender's and most tools' unit) from the clip's guessed units, or the clip's own.
+ObjUnits obj_units(const std::string& choice, const Convention& c) {
+  if (choice == "clip") return {1.0, "units: the clip's own (" + c.units.name + ")"};
+  std::ostringstream note;
+  note << "units: metres (clip units x " << c.metres_per_unit << "; the clip's are " << c.units.name;
+  if (c.units.metres_per_unit == 0) note << ", taken as a person 1.75 m tall";
+  note << ")";
+  return {c.metres_per_unit, note.str()};
+}
 
 bool is_scene(const std::string& path) { return std::filesystem::path(path).extension() == ".json"; }
 
@@ -115,7 +126,7 @@ void run_render(RenderCommand& cmd) {
                           inst.material.base_colour, inst.opacity});
       }
     }
-    write_obj(cmd.obj, groups);
+    write_obj(cmd.obj, groups, obj_units(cmd.obj_units, r.clip.convention));
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!scene.report.empty()) write_file_atomically(scene.report, render_report(r, seconds).dump(2) + "\n");
@@ -135,6 +146,9 @@ void add_render_command(CLI::App& app) {
       "-o,--output", state->output,
       "Picture to write: .png (8-bit sRGB), .exr (linear, with depth, ids, normals), .pdf or .svg (vector marks)");
   cmd->add_option("--report", state->report, "Write a JSON report: pose boxes, coverage and overlaps");
+  cmd->add_option("--obj-units", state->obj_units, "OBJ lengths: metres (from the clip's units) or clip")
+      ->check(CLI::IsMember({"metres", "clip"}))
+      ->capture_default_str();
   cmd->add_option("--obj", state->obj, "Also write the posed meshes as OBJ (+ MTL with per-rank materials)");
   cmd->add_option(
          "--poses", state->poses,

@@ -38,8 +38,9 @@ bool unit_interval(float x) { return std::isfinite(x) && x >= 0 && x <= 1; }
 
 }  // namespace
 
-void write_obj(const std::filesystem::path& path, const std::vector<ObjGroup>& groups) {
+void write_obj(const std::filesystem::path& path, const std::vector<ObjGroup>& groups, const ObjUnits& units) {
   SYNOPSIS_CHECK(!groups.empty());
+  SYNOPSIS_CHECK(std::isfinite(units.scale) && units.scale > 0);
   std::vector<std::string> names;
   std::set<std::string> seen;
   for (const ObjGroup& g : groups) {
@@ -58,6 +59,7 @@ void write_obj(const std::filesystem::path& path, const std::vector<ObjGroup>& g
 
   write_file_atomically(library, [&](std::ostream& out) {
     out << "# synopsis " << SYNOPSIS_VERSION << "\n";
+    if (!units.note.empty()) out << "# " << units.note << "\n";
     for (size_t i = 0; i < groups.size(); ++i) {
       const ObjGroup& g = groups[i];
       const float shine = 1000.0f * (1.0f - g.roughness) * (1.0f - g.roughness);
@@ -73,12 +75,15 @@ void write_obj(const std::filesystem::path& path, const std::vector<ObjGroup>& g
   });
 
   write_file_atomically(path, [&](std::ostream& out) {
-    out << "# synopsis " << SYNOPSIS_VERSION << "\nmtllib " << library.filename().string() << "\n";
+    out << "# synopsis " << SYNOPSIS_VERSION << "\n";
+    if (!units.note.empty()) out << "# " << units.note << "\n";
+    out << "mtllib " << library.filename().string() << "\n";
+    const float scale = static_cast<float>(units.scale);
     long base = 1;  // OBJ indices are 1-based and count over the whole file
     for (size_t i = 0; i < groups.size(); ++i) {
       const TriangleMesh& m = *groups[i].mesh;
       out << "\no " << names[i] << "\ng " << names[i] << "\nusemtl " << names[i] << "\n";
-      for (const Eigen::Vector3f& p : m.positions) put(out, "v", p);
+      for (const Eigen::Vector3f& p : m.positions) put(out, "v", units.scale == 1.0 ? p : Eigen::Vector3f(scale * p));
       for (const Eigen::Vector3f& n : m.normals) put(out, "vn", n);
       for (const Eigen::Vector3i& t : m.triangles) {
         out << 'f';

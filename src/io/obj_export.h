@@ -12,6 +12,10 @@
 //                 readers warn when both are given), "Ns" = 1000 (1 - roughness)^2 (the inverse
 //                 of Blender's importer, roughness = 1 - sqrt(Ns / 1000)), "Ka 0 0 0",
 //                 "Ks 0.04 0.04 0.04", "illum 2".
+// Units: every position is multiplied by ObjUnits::scale (the renders are in clip units; a CMU
+// figure 30 units tall would be a 30 m giant in Blender, whose unit is the metre), and its note
+// goes in both files' headers as a comment ("# units: metres ..."). A scale of 1 writes the
+// positions exactly.
 // Names: whitespace and '#' become '_'; names must be non-empty and unique after that.
 // Numbers: the shortest decimal that reads back as the same float (std::to_chars), so a round
 // trip keeps every bit of the positions and normals.
@@ -40,6 +44,11 @@ struct ObjGroup {
   float roughness = 0.5f;                                         // 0 = mirror, 1 = matte
 };
 
-void write_obj(const std::filesystem::path& path, const std::vector<ObjGroup>& groups);
+struct ObjUnits {
+  double scale = 1.0;  // file length per mesh length, > 0
+  std::string note;    // one line for the headers; empty = none
+};
+
+void write_obj(const std::filesystem::path& path, const std::vector<ObjGroup>& groups, const ObjUnits& units = {});
 
 }  // namespace synopsis

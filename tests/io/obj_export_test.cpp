@@ -95,6 +95,21 @@ TEST(ObjExport, ReadsBackWithTheSameGeometryAndMaterials) {
   EXPECT_FLOAT_EQ(r.materials[1].shininess, 1000.0f);  // roughness 0
 }
 
+TEST(ObjExport, UnitsScaleThePositionsAndSaySoInBothHeaders) {
+  const fs::path dir = testing::scratch_dir("obj_units");
+  const TriangleMesh a = tetrahedron({10, 20, 30});
+  write_obj(dir / "m.obj", {{"pose", &a}}, {0.01, "units: metres (clip units x 0.01)"});
+  const ReadBack r = read_back(dir / "m.obj");
+  ASSERT_EQ(r.attrib.vertices.size(), 12u);
+  for (size_t i = 0; i < 12; ++i) EXPECT_FLOAT_EQ(r.attrib.vertices[i], 0.01f * a.positions[i / 3][i % 3]);
+  for (const char* file : {"m.obj", "m.mtl"}) {
+    std::ifstream in(dir / file);
+    std::string first, second;
+    std::getline(in, first), std::getline(in, second);
+    EXPECT_EQ(second, "# units: metres (clip units x 0.01)") << file;
+  }
+}
+
 TEST(ObjExport, AMeshWithoutTrianglesIsAnEmptyGroup) {
   const fs::path dir = testing::scratch_dir("obj_empty");
   const TriangleMesh a = tetrahedron({0, 0, 0});
