@@ -83,7 +83,7 @@ void write_obj(const std::filesystem::path& path, const std::vector<ObjGroup>& g
     for (size_t i = 0; i < groups.size(); ++i) {
       const TriangleMesh& m = *groups[i].mesh;
       out << "\no " << names[i] << "\ng " << names[i] << "\nusemtl " << names[i] << "\n";
-      for (const Eigen::Vector3f& p : m.positions) put(out, "v", units.scale == 1.0 ? p : Eigen::Vector3f(scale * p));
+      for (const Eigen::Vector3f& p : m.positions) put(out, "v", Eigen::Vector3f(scale * p));  // x 1 is exact
       for (const Eigen::Vector3f& n : m.normals) put(out, "vn", n);
       for (const Eigen::Vector3i& t : m.triangles) {
         out << 'f';

@@ -8,6 +8,7 @@
 
 #include "motion/kinematics.h"
 #include "util/error.h"
+#include "util/quantile.h"
 
 namespace synopsis {
 namespace {
@@ -26,30 +27,12 @@ std::vector<int> sample_frames(const Motion& motion) {
   return frames;
 }
 
-// Joints and end sites: every point the body reaches.
-template <typename F>
-void for_each_point(const WorldPose& pose, F&& f) {
-  for (const Vector3d& p : pose.positions) f(p);
-  for (const Vector3d& p : pose.end_sites) f(p);
-}
-
-double vertical_extent(const WorldPose& pose) {
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for_each_point(pose, [&](const Vector3d& p) { lo = std::min(lo, p.y()), hi = std::max(hi, p.y()); });
-  return hi - lo;
-}
-
 // The largest distance of a joint from the vertical line through the root.
 double spread(const WorldPose& pose) {
   double most = 0.0;
   const Vector3d root = pose.positions[0];
   for (const Vector3d& p : pose.positions) most = std::max(most, std::hypot(p.x() - root.x(), p.z() - root.z()));
   return most;
-}
-
-double percentile(std::vector<double> values, double q) {
-  std::sort(values.begin(), values.end());
-  return values[static_cast<size_t>(q * static_cast<double>(values.size() - 1))];
 }
 
 }  // namespace
@@ -123,7 +106,7 @@ double floor_height(const Skeleton& skeleton, const Motion& motion) {
   const size_t n = static_cast<size_t>(skeleton.joint_count());
   std::vector<double> lowest(static_cast<size_t>(motion.frame_count), std::numeric_limits<double>::infinity());
   for (size_t i = 0; i < joints.size(); ++i) lowest[i / n] = std::min(lowest[i / n], joints[i].y());
-  return percentile(std::move(lowest), 0.1);
+  return quantile(std::move(lowest), 0.1);
 }
 
 void turn_clip(const Quaterniond& turn, Skeleton* skeleton, Motion* motion) {
@@ -169,7 +152,7 @@ Convention settle_convention(UpAxis up, Skeleton* skeleton, Motion* motion) {
     heights.push_back(vertical_extent(pose));
     spreads.push_back(spread(pose));
   }
-  c.standing_height = percentile(heights, 0.9);
+  c.standing_height = quantile(heights, 0.9);
   c.units = guess_units(c.standing_height);
   c.metres_per_unit = c.units.metres_per_unit > 0 ? c.units.metres_per_unit
                       : c.standing_height > 0     ? kAssumedHeightMetres / c.standing_height

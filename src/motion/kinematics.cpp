@@ -57,12 +57,13 @@ WorldPose rest_pose(const Skeleton& skeleton) {
   return forward_kinematics(skeleton, rest, 0);
 }
 
-double rest_height(const Skeleton& skeleton) {
-  const WorldPose pose = rest_pose(skeleton);
+double vertical_extent(const WorldPose& pose) {
   double low = pose.positions[0].y(), high = low;
   for (const Eigen::Vector3d& p : pose.positions) low = std::min(low, p.y()), high = std::max(high, p.y());
   for (const Eigen::Vector3d& p : pose.end_sites) low = std::min(low, p.y()), high = std::max(high, p.y());
   return high - low;
 }
+
+double rest_height(const Skeleton& skeleton) { return vertical_extent(rest_pose(skeleton)); }
 
 }  // namespace synopsis

@@ -29,7 +29,9 @@ std::vector<Eigen::Vector3d> joint_positions(const Skeleton& skeleton, const Mot
 // The rest pose: what a Motion holds for a joint without channels, every local rotation identity
 // and every translation the joint's offset (the root at offsets[0]).
 WorldPose rest_pose(const Skeleton& skeleton);
-// The rest pose's vertical (y) extent over joints and end sites: a Y-up skeleton's standing height.
+// A pose's vertical (y) extent over its joints and end sites.
+double vertical_extent(const WorldPose& pose);
+// The rest pose's vertical extent: a Y-up skeleton's standing height.
 double rest_height(const Skeleton& skeleton);
 
 }  // namespace synopsis

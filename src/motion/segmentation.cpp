@@ -10,6 +10,7 @@
 #include "motion/loess.h"
 #include "motion/reference_frame.h"
 #include "util/error.h"
+#include "util/quantile.h"
 
 namespace synopsis {
 
@@ -50,13 +51,6 @@ void validate(const Clip& clip, const SegmentationOptions& o) {
     throw InputError("segmentation: the turn must be in (0, 180] degrees");
   fraction(o.still_fraction, "the still fraction");
   fraction(o.chord_fraction, "the chord fraction");
-}
-
-// The q-quantile (nearest rank below) of v.
-double quantile(std::vector<double> v, double q) {
-  const auto at = v.begin() + static_cast<std::ptrdiff_t>(q * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), at, v.end());
-  return *at;
 }
 
 // Largest distance between two points of the path, sampled every `stride` points and at the end.

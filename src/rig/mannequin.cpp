@@ -6,6 +6,7 @@
 #include <limits>
 #include <numbers>
 
+#include "motion/kinematics.h"
 #include "rig/bones.h"
 #include "rig/loft.h"
 #include "util/error.h"
@@ -245,12 +246,9 @@ Limb Mannequin::trace_limb(int first_joint) const {
 
 void Mannequin::plan() {
   const int n = s_.joint_count();
-  double low = rest_.positions[0].y(), high = low;
-  for (const Vector3d& p : rest_.positions) low = std::min(low, p.y()), high = std::max(high, p.y());
-  for (const Vector3d& p : rest_.end_sites) low = std::min(low, p.y()), high = std::max(high, p.y());
-  const double size = skeleton_size(s_);
+  const double extent = vertical_extent(rest_), size = skeleton_size(s_);
   // Height sizes everything; a skeleton lying flat in its rest pose falls back to its extent.
-  plan_.height = high - low > 0.25 * size ? high - low : size;
+  plan_.height = extent > 0.25 * size ? extent : size;
   if (!(plan_.height > 0))
     throw InputError("skeleton: every joint sits at one point; there is nothing to size a mannequin on");
 
