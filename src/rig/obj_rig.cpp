@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -28,6 +29,14 @@ using Eigen::Vector3d;
 constexpr double kSmallestWeight = 0.01;
 
 [[noreturn]] void fail(const std::string& file, const std::string& what) { throw InputError(file, 0, 0, what); }
+
+// "'a', 'b', 'c' and 4 more": at most `shown` names, for a one-line message.
+std::string name_list(const std::vector<std::string>& names, size_t shown) {
+  std::string out;
+  for (size_t i = 0; i < names.size() && i < shown; ++i) out += (i ? ", '" : "'") + names[i] + "'";
+  if (names.size() > shown) out += " and " + std::to_string(names.size() - shown) + " more";
+  return out;
+}
 
 // A rigid-or-stretching map that carries a mesh bone onto the skeleton's bone.
 struct BoneFit {
@@ -117,8 +126,16 @@ struct MapTargets {
 MapTargets map_targets(const Skeleton& skeleton, const JointMap& map, const ReferencePoints& points, double size) {
   const int n = skeleton.joint_count();
   const std::string& mf = map.file;
+  std::vector<std::string> lacking;
   for (const auto& [name, point] : map.joints)
-    if (skeleton.find(name) < 0) fail(mf, "\"joints\" names '" + name + "', which the skeleton has no joint of");
+    if (skeleton.find(name) < 0) lacking.push_back(name);
+  if (!lacking.empty()) {
+    std::vector<std::string> expected;
+    for (const auto& [name, point] : map.joints) expected.push_back(name);
+    fail(mf, "\"joints\" names " + counted(static_cast<long>(lacking.size()), "joint") + " the skeleton lacks (" +
+                 name_list(lacking, 4) + "): the map is for joints named like " + name_list(expected, 6) +
+                 ", this clip's are " + name_list(skeleton.names, 6) + "; bind it with a map written for those names");
+  }
   auto point_of = [&](const std::string& key, const std::string& name, const std::string& point) {
     const auto it = points.find(point);
     if (it == points.end())
@@ -321,6 +338,34 @@ std::vector<VertexInfluences> fit_vertices(TriangleMesh* mesh_out, const Eigen::
   return influences;
 }
 
+// A joint's reference point lies inside the body, a few centimetres from the skin (MakeHuman's:
+// at most 3.5 % of the figure's height). A point with no vertex within a tenth of the points'
+// reach means the mesh is not the one the map was written for (or is not a body at all), and
+// binding it would pose garbage.
+void refuse_a_mesh_off_its_points(const TriangleMesh& mesh, const Skeleton& skeleton, const PoseTargets& targets,
+                                  const std::string& map_file) {
+  std::vector<Vector3d> at;
+  for (const std::optional<Vector3d>& t : targets.joints)
+    if (t) at.push_back(*t);
+  double reach = 0.0;
+  for (const Vector3d& a : at)
+    for (const Vector3d& b : at) reach = std::max(reach, (a - b).norm());
+  const double near = 0.1 * reach;
+  std::vector<std::string> far;
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    const std::optional<Vector3d>& t = targets.joints[static_cast<size_t>(j)];
+    if (!t) continue;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Eigen::Vector3f& v : mesh.positions) nearest = std::min(nearest, (v.cast<double>() - *t).norm());
+    if (nearest > near) far.push_back(skeleton.names[static_cast<size_t>(j)]);
+  }
+  if (!far.empty())
+    throw InputError("the mesh does not fit the joint map " + map_file + ": " +
+                     std::to_string(far.size()) + " of the " + counted(skeleton.joint_count(), "joint") +
+                     " have no vertex near their reference points (within a tenth of the figure): " +
+                     name_list(far, 6) + "; is it the mesh the map was written for?");
+}
+
 }  // namespace
 
 Rig bind_mesh(TriangleMesh mesh, const Skeleton& skeleton, const JointMap& map, const ReferencePoints& points,
@@ -328,6 +373,7 @@ Rig bind_mesh(TriangleMesh mesh, const Skeleton& skeleton, const JointMap& map, 
   SYNOPSIS_CHECK(skeleton.valid());
   const double size = skeleton_size(skeleton);
   const MapTargets mapped = map_targets(skeleton, map, points, size);
+  refuse_a_mesh_off_its_points(mesh, skeleton, mapped.targets, map.file);
   const BindPlacement place = bind_placement(skeleton, mapped.targets, map.file);
   for (Eigen::Vector3f& p : mesh.positions) p = place(p.cast<double>()).cast<float>();  // normals stay
   if (report) {

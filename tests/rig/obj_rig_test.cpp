@@ -252,6 +252,14 @@ TEST_F(BadObjInput, MalformedObj) {
   EXPECT_NE(faceless.find("no faces"), std::string::npos) << faceless;
 }
 
+TEST_F(BadObjInput, AMeshThatDoesNotFitItsMapIsRefusedNamingTheJointsWithNoVertexNear) {
+  const std::string e = error(write("triangle.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"), write_map());
+  EXPECT_EQ(e.rfind((dir_ / "triangle.obj").string() + ": the mesh does not fit the joint map ", 0), 0u) << e;
+  EXPECT_NE(e.find(" of the 31 joints have no vertex near their reference points"), std::string::npos) << e;
+  EXPECT_NE(e.find("'LeftFoot'"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << "one line";
+}
+
 TEST(ObjMesh, FacesAreCountedBeforeTinyObjLoaderReadsThem) {
   std::string vertices;
   for (int i = 0; i < 300; ++i) vertices += "v " + std::to_string(i) + " " + std::to_string(i * i % 7) + " 0\n";
@@ -316,7 +324,11 @@ TEST_F(BadObjInput, MissingReferencePoint) {
 
 TEST_F(BadObjInput, AJointTheSkeletonLacks) {
   map_["joints"]["LFingers"] = "joint-l-finger-3-1";  // the 2008 cgspeed name
-  EXPECT_NE(error(mesh_file(), write_map()).find("'LFingers'"), std::string::npos);
+  const std::string e = error(mesh_file(), write_map());
+  EXPECT_NE(e.find("names 1 joint the skeleton lacks ('LFingers'): the map is for joints named like 'Head', "),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find(", this clip's are 'Hips', "), std::string::npos) << e;
   map_["joints"].erase("LFingers");
   map_["end_sites"]["Tail"] = "joint-pelvis";
   EXPECT_NE(error(mesh_file(), write_map()).find("'Tail'"), std::string::npos);
