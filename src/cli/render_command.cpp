@@ -134,6 +134,7 @@ void run_render(RenderCommand& cmd) {
               style_name(r.plan.style), r.report.poses.size(),
               list_text(pose_values(r.report, &PoseReport::frame)).c_str(), r.page.width, r.page.height, r.plan.spp,
               r.report.total_overlap, seconds);
+  if (r.choice) std::printf("  %s %s\n", style_name(r.plan.style), r.choice->why().c_str());
 }
 
 }  // namespace
@@ -144,7 +145,8 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("INPUT", state->input, "A clip (.bvh, .amc) or a scene file (.json, see scenes/)")->required();
   cmd->add_option(
       "-o,--output", state->output,
-      "Picture to write: .png (8-bit sRGB), .exr (linear, with depth, ids, normals), .pdf or .svg (vector marks)");
+      "Picture to write (required unless the scene file names its \"output\"): .png (8-bit sRGB), .exr (linear, "
+      "with depth, ids, normals), .pdf or .svg (vector marks)");
   cmd->add_option("--report", state->report, "Write a JSON report: pose boxes, coverage and overlaps");
   cmd->add_option("--obj-units", state->obj_units, "OBJ lengths: metres (from the clip's units) or clip")
       ->check(CLI::IsMember({"metres", "clip"}))
@@ -160,12 +162,15 @@ void add_render_command(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option(
          "--style", state->style,
-         "strobe (poses placed by their silhouettes, the default), plain (all K as ranked), expanded (occluding "
-         "poses moved apart), thumbnail, strip (storyboard), rows (the hierarchy), panels (a comic page from "
+         "auto (the default: a strobe where the poses stand apart, else expanded; the summary says why), strobe "
+         "(poses placed by their silhouettes), plain (all K as ranked), expanded (occluding poses moved apart), "
+         "thumbnail, strip (storyboard), rows (the hierarchy), panels (a comic page from "
          "--layout), segments (one view per part of a winding path)")
       ->check(CLI::IsMember(style_names()));
+  std::string layouts;
+  for (const std::string& name : bundled_layouts()) layouts += (layouts.empty() ? "" : ", ") + name;
   cmd->add_option("--layout", state->layout,
-                  "panels: a template in layout/ (e.g. grid-2x2, strip-4, page-3rows) or a layout file");
+                  "panels: a template of layout/ (" + layouts + "; default grid-2x2) or a layout file (.json)");
   cmd->add_option("--rows", state->rows, "rows: poses per row (default 3 5 7)")->check(CLI::Range(1, 64));
   cmd->add_option("--segments", state->segments, "segments: at most this many views (default 4)")
       ->check(CLI::Range(1, 16));

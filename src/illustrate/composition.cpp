@@ -59,7 +59,7 @@ std::vector<PoseDecision> compose_strobe(std::span<const std::uint64_t> masks, i
     else if (static_cast<int>(i) < requested)
       d.state = buries ? PoseState::kLeftOut : free_space ? PoseState::kOpaque : PoseState::kGhost;
     else if (free_space && !buries && extras < options.extra_poses) {
-      d.state = PoseState::kOpaque;
+      d.state = PoseState::kGhost;  // drawn as its rank: never stronger than the ranks before it
       ++extras;
     }
     if (d.state != PoseState::kLeftOut) kept |= own;

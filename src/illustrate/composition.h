@@ -17,8 +17,10 @@
 //   requested ranks 2..K: left out if hides(i) > hide_limit (it would bury a more important pose);
 //                         otherwise opaque if overlap(i) <= opaque_overlap (free space), else a
 //                         ghost (its material's transparency)
-//   extra ranks K+1..:    added opaque only where they land in free space (overlap(i) <=
-//                         opaque_overlap and hides(i) <= hide_limit), at most extra_poses of them
+//   extra ranks K+1..:    added only where they land in free space (overlap(i) <=
+//                         opaque_overlap and hides(i) <= hide_limit), at most extra_poses of them,
+//                         and as ghosts: an extra pose looks like the later rank it is, never
+//                         stronger than the requested ranks before it
 //   a candidate with no silhouette (outside the picture) is left out.
 // Defaults: opaque_overlap 0.1 (a tenth of a pose may touch others and still read on its own),
 // hide_limit 0.5 (burying half of a more important pose hides what made it important),

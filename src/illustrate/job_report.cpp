@@ -49,6 +49,13 @@ nlohmann::json render_report(const RenderJobResult& r, double seconds) {
                    {"energy_after", r.layout->energy_after},
                    {"overlap_before", r.layout->overlap_before},
                    {"overlap_after", r.layout->overlap_after}};
+  if (r.choice)
+    j["layout_choice"] = {{"chosen", r.choice->laid_out ? "expanded" : "strobe"},
+                          {"poses", r.choice->asked},
+                          {"left_out", r.choice->left_out},
+                          {"ghosts", r.choice->ghosts},
+                          {"overlap", r.choice->overlap},
+                          {"why", r.choice->why()}};
   j["clip"] = r.clip.path;
   j["style"] = style_name(r.plan.style);
   j["method"] = r.scene.selection.method;

@@ -5,7 +5,8 @@
 // null without a silhouette) and, on a page of panels, its panel; panels [x, y, w, h] and
 // segments {first, last} where the style has them; overlap (total and [rank_a, rank_b,
 // fraction] pairs). Beyond the contract: the strobe's candidates and their decisions, the
-// expanded layout's energies, the clip, style, method, spp, the renders' rays and time, and the
+// expanded layout's energies, auto's and the thumbnail's layout_choice (chosen "strobe" or
+// "expanded", poses, left_out, ghosts, overlap and the sentence `why`), the clip, style, method, spp, the renders' rays and time, and the
 // job's wall time `seconds` (measurements: the one part that differs from run to run).
 #pragma once
 

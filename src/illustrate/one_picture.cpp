@@ -3,7 +3,10 @@
 
 #include "illustrate/cues.h"
 #include "illustrate/expanded_layout.h"
+#include "illustrate/layout_choice.h"
+#include "illustrate/overlap.h"
 #include "illustrate/styles.h"
+#include "illustrate/tighten_layout.h"
 #include "render/renderer.h"
 
 namespace synopsis {
@@ -13,6 +16,10 @@ namespace {
 // The silhouettes of every candidate from one cheap pass. The pass has a fixed width, so what is
 // decided from it does not depend on the size of the final picture.
 constexpr int kProbeWidth = 320;
+
+// A picture fitted to its laid-out poses (StylePlan::fit_height) is this much wider, relative to
+// its height, than their box, for the framing's margins to fall on the sides.
+constexpr double kFitMargin = 0.92;
 
 struct Probe {
   StrobeScene scene;
@@ -39,8 +46,22 @@ std::vector<PoseDecision> compose(const Probe& p, int candidates, int requested,
   return compose_strobe(p.masks, p.frame.width, p.frame.height, candidates, requested, c);
 }
 
-// Where the expanded layout moves each pose, in the world, and the annealer's energies.
-std::vector<Eigen::Vector3f> expand(const Probe& p, const std::vector<KeyPose>& poses, ExpandedLayoutReport* report) {
+// How much the first `poses` candidates would hide each other, all drawn where they stand.
+double overlap_of(const Probe& p, int poses) {
+  const std::uint64_t keep = poses >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << poses) - 1;
+  std::vector<std::uint64_t> masks(p.masks.size());
+  std::transform(p.masks.begin(), p.masks.end(), masks.begin(), [&](std::uint64_t m) { return m & keep; });
+  return measure_overlap(masks, p.frame.width, p.frame.height, poses).total;
+}
+
+struct Expansion {
+  std::vector<Eigen::Vector3f> shifts;  // one per pose, in the world
+  double aspect = 16.0 / 9.0;           // width / height of the laid-out silhouettes' box
+};
+
+// Where the expanded layout moves each pose, and the annealer's energies: annealed on the
+// ellipses, then tightened on the silhouettes (`limit`: their overlap allowed).
+Expansion expand(const Probe& p, const std::vector<KeyPose>& poses, double limit, ExpandedLayoutReport* report) {
   std::vector<size_t> by_time(poses.size());
   for (size_t i = 0; i < by_time.size(); ++i) by_time[i] = i;
   std::stable_sort(by_time.begin(), by_time.end(), [&](size_t a, size_t b) { return poses[a].frame < poses[b].frame; });
@@ -51,15 +72,38 @@ std::vector<Eigen::Vector3f> expand(const Probe& p, const std::vector<KeyPose>& 
       ellipses.push_back(*e);
       placed.push_back(i);
     }
-  std::vector<Eigen::Vector3f> shifts(poses.size(), Eigen::Vector3f::Zero());
-  report->overlap_before =
-      measure_overlap(p.masks, p.frame.width, p.frame.height, static_cast<int>(poses.size())).total;
-  if (ellipses.size() < 2) return shifts;
+  Expansion out;
+  out.shifts.assign(poses.size(), Eigen::Vector3f::Zero());
+  const OverlapReport before = measure_overlap(p.masks, p.frame.width, p.frame.height, static_cast<int>(poses.size()));
+  report->overlap_before = before.total;
+  std::vector<double> x(placed.size(), 0.0);
+  // The box of the silhouettes placed at offsets x, in probe pixels.
+  const auto box_aspect = [&] {
+    double x0 = 1e300, x1 = -1e300;
+    int y0 = p.frame.height, y1 = 0;
+    for (size_t k = 0; k < placed.size(); ++k) {
+      const std::array<int, 4>& b = *before.silhouettes[placed[k]].bbox;
+      x0 = std::min(x0, b[0] + x[k]), x1 = std::max(x1, b[2] + x[k]);
+      y0 = std::min(y0, b[1]), y1 = std::max(y1, b[3]);
+    }
+    return placed.empty() ? out.aspect : (x1 - x0) / std::max(1, y1 - y0);
+  };
+  if (ellipses.size() < 2) {
+    out.aspect = box_aspect();
+    return out;
+  }
   LayoutOptions options;
   options.horizontal_only = true;
   const LayoutResult layout = expand_layout(ellipses, options);
   report->energy_before = layout.energy_before;
   report->energy_after = layout.energy_after;
+  std::vector<int> instances;
+  for (size_t k = 0; k < placed.size(); ++k) {
+    instances.push_back(static_cast<int>(placed[k]));
+    x[k] = layout.offsets[k].x();
+  }
+  x = tighten_layout(p.masks, p.frame.width, p.frame.height, instances, x, limit);
+  out.aspect = box_aspect();
   const Camera& camera = p.scene.camera;
   const Eigen::Vector3f right = camera.right().normalized();
   for (size_t k = 0; k < placed.size(); ++k) {
@@ -68,9 +112,9 @@ std::vector<Eigen::Vector3f> expand(const Probe& p, const std::vector<KeyPose>& 
     for (const Eigen::Vector3f& v : mesh.positions) centre += v;
     centre /= static_cast<float>(mesh.positions.size());
     const float depth = project(camera, centre, p.frame.width, p.frame.height).depth;
-    shifts[placed[k]] = right * static_cast<float>(layout.offsets[k].x()) * pixel_size(camera, depth, p.frame.height);
+    out.shifts[placed[k]] = right * static_cast<float>(x[k]) * pixel_size(camera, depth, p.frame.height);
   }
-  return shifts;
+  return out;
 }
 
 }  // namespace
@@ -82,21 +126,27 @@ OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const Sty
   options.selection.poses = plan.poses;
   const bool thumbnail = plan.style == Style::kThumbnail;
   const int requested = plan.poses;
-  const bool strobe = plan.style == Style::kStrobe;
   if (plan.composition.extra_poses > 0) {  // the extra candidates, as many as the clip and the picture allow
     const int frames = static_cast<int>(analysis_file_frames(clip.skeleton, clip.motion, options.aspects).size());
     const int room = std::min(frames, kMaxInstances - static_cast<int>(in.props.size())) - requested;
     options.selection.poses += std::clamp(room, 0, plan.composition.extra_poses);
   }
   out.key_poses = find_key_poses(clip, options);
-  const std::vector<KeyPose>& candidates = out.key_poses.poses;
+  std::vector<KeyPose>& candidates = out.key_poses.poses;
   std::vector<KeyPose> shown = candidates;
   StrobeSetup setup;
   setup.props = in.props;
-  if (strobe || thumbnail) {
+  int height = plan.height;
+  // The strobe's composition, which auto and the thumbnail also judge the layout by.
+  const bool composes = plan.style == Style::kAuto || plan.style == Style::kStrobe || thumbnail;
+  if (composes) {
     const Probe p = probe_pass(in, clip, candidates, request.look, plan);
     out.stats += p.frame.stats;
     out.decisions = compose(p, static_cast<int>(candidates.size()), requested, plan.composition);
+    if (plan.style != Style::kStrobe) out.choice = choose_layout(out.decisions, requested, overlap_of(p, requested));
+  }
+  const bool laid_out = plan.style == Style::kExpanded || (out.choice && out.choice->laid_out);
+  if (composes && !laid_out) {
     shown.clear();
     for (PoseDecision& d : out.decisions) {
       // A thumbnail keeps only rank 1 opaque: the rest are its low-contrast ghosts (Figure 13).
@@ -106,19 +156,33 @@ OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const Sty
       setup.opaque.push_back(d.state == PoseState::kOpaque);
     }
   }
-  if (plan.style == Style::kExpanded) {
+  if (laid_out) {  // the K poses (rankings nest: the first K candidates), moved apart
+    candidates.resize(static_cast<size_t>(requested));
+    out.decisions.clear();
+    shown = candidates;
     ExpandedLayoutReport layout;
     const Probe p = probe_pass(in, clip, candidates, request.look, plan);
     out.stats += p.frame.stats;
-    setup.shifts = expand(p, candidates, &layout);
+    // Touching, not overlapping: the layout exists so that every pose reads on its own.
+    Expansion e = expand(p, candidates, 0.0, &layout);
+    setup.shifts = std::move(e.shifts);
+    if (plan.fit_height) {  // a wide row of poses gets a wide picture, not small figures
+      height = std::clamp(static_cast<int>(std::lround(plan.width / (e.aspect * kFitMargin))), plan.width / 4,
+                          plan.height);
+      in.tally.expect(static_cast<std::int64_t>(plan.width) * height);
+    }
     out.layout = layout;
+    if (thumbnail) {  // still rank 1 and its ghosts, now side by side
+      setup.opaque.assign(shown.size(), false);
+      setup.opaque[0] = true;
+    }
   }
   if (request.cues() && setup.shifts.empty()) {  // the cue's path is framed too
     int first = shown.front().frame, last = first;
     for (const KeyPose& p : shown) first = std::min(first, p.frame), last = std::max(last, p.frame);
     setup.track = floor_path(clip, first, last, 0.0f);
   }
-  const PictureSettings settings{plan.width, plan.height, plan.spp, request.outline};
+  const PictureSettings settings{plan.width, height, plan.spp, request.outline};
   RenderedStrobe picture =
       render_strobe(clip, shown, in.rig, request.look, settings, in.materials, std::move(setup), in.tally.on_tile());
   out.stats += picture.frame.stats;
@@ -162,9 +226,10 @@ StyleResult render_picture_page(const StyleInputs& in, const Clip& clip, const S
   out.key_poses = std::move(one.key_poses);
   out.decisions = std::move(one.decisions);
   out.layout = one.layout;
+  out.choice = one.choice;
   out.stats = one.stats;
-  out.page.width = plan.width;
-  out.page.height = plan.height;
+  out.page.width = one.frame.width;
+  out.page.height = one.frame.height;
   out.page.background = plan.background;
   out.page.alpha = request.look.alpha;
   if (request.cues()) out.page.marks = pose_cues(clip, one.panel, request);

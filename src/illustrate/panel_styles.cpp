@@ -101,7 +101,7 @@ StyleResult render_pose_panels(const StyleInputs& in, const Clip& clip, const St
       setup.props = in.props;
       setup.camera = shot[static_cast<size_t>(t)];
       setup.floor_height = floor;
-      setup.opaque = {true};
+      setup.solid = true;
       RenderedStrobe picture = render_strobe(clip, {by_time[static_cast<size_t>(t)]}, in.rig, request.look, one,
                                              in.materials, std::move(setup), in.tally.on_tile());
       out.stats += picture.frame.stats;

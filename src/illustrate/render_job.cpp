@@ -95,6 +95,7 @@ RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspec
     case Style::kRows:
     case Style::kPanels: out = render_pose_panels(in, r.clip, request, r.plan); break;
     case Style::kSegments: out = render_segments(in, r.clip, request, r.plan); break;
+    case Style::kAuto:
     case Style::kStrobe:
     case Style::kPlain:
     case Style::kExpanded:
@@ -103,6 +104,7 @@ RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspec
   r.key_poses = std::move(out.key_poses);
   r.decisions = std::move(out.decisions);
   r.layout = out.layout;
+  r.choice = out.choice;
   r.segments = std::move(out.segments);
   r.panels = std::move(out.panels);
   r.page = std::move(out.page);

@@ -7,6 +7,9 @@
 //
 // Styles (style_plan.h decides each one's pose count, size, samples and settings, and refuses
 // what a style would not honour, before anything is read or rendered):
+//   auto      the default: the strobe's composition is worked out, and the picture is that strobe
+//             if it shows the poses, else the expanded layout of the K poses (layout_choice.h
+//             has the rule; `choice` says which and why, with the figures).
 //   plain     the K ranked poses as they are, each with its rank's material.
 //   strobe    digital strobing (composition.h): the ranking is extended by extra_poses
 //             candidates (the first K of it are the K-pose answer: rankings nest), all candidates
@@ -21,8 +24,9 @@
 //             camera's right by its offset times the pixel size at its depth (so it stays on the
 //             floor and its shadow and lighting stay right), then framed anew and rendered.
 //   thumbnail section 7.3 / Figure 13: rank 1 opaque and the next K - 1 ranks as low-contrast
-//             ghosts (the composition still leaves out one that would bury rank 1); K = 1 is
-//             the first-selected pose alone.
+//             ghosts; where the composition would leave ghosts out (they would bury rank 1),
+//             the same rule as auto lays the K poses out side by side instead, so a clip with
+//             K distinct key poses shows them all; K = 1 is the first-selected pose alone.
 //   strip     a storyboard: the K poses in time order, one panel each, side by side, with the
 //             same view and scale in every panel (panel_camera.h) and a caption (rank, time).
 //   rows      the hierarchy of Figure 5: one row per entry of `rows` (3, 5, 7), row r showing the
@@ -47,6 +51,7 @@
 
 #include "aspects/aspects.h"
 #include "illustrate/composition.h"
+#include "illustrate/layout_choice.h"
 #include "illustrate/strobe.h"
 #include "illustrate/style_plan.h"
 #include "motion/clip.h"
@@ -76,8 +81,10 @@ struct RenderJobResult {
   SceneSpec scene;                             // as asked
   StylePlan plan;                              // as rendered: the style's decisions (style_plan.h)
   KeyPoseResult key_poses;                     // every candidate (strobe: K + extra_poses); segments: none
-  std::vector<PoseDecision> decisions;         // strobe and thumbnail: one per candidate; otherwise empty
-  std::optional<ExpandedLayoutReport> layout;  // expanded only
+  std::vector<PoseDecision> decisions;         // strobe, and auto and thumbnail as strobes: one per
+                                               // candidate; otherwise empty
+  std::optional<ExpandedLayoutReport> layout;  // expanded, or auto and thumbnail when laid out
+  std::optional<LayoutChoice> choice;          // auto and thumbnail: strobe or laid out, and why
   std::vector<ClipSegment> segments;           // segments only, one per segment panel
   std::unique_ptr<Rig> rig;
   std::vector<PanelResult> panels;

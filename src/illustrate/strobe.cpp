@@ -159,8 +159,13 @@ StrobeScene build_strobe(const Clip& clip, const std::vector<KeyPose>& poses, co
     instance.mesh = &s.meshes[i];
     if (i < poses.size()) {
       const RankLook rank = materials.look(poses[i].rank);
-      instance.material = {rank.material, rank.colour, std::max(0.02f, rank.roughness), rank.rim, rank.outline};
-      instance.opacity = !setup.opaque.empty() && setup.opaque[i] ? 1.0f : std::max(rank.opacity, 1e-3f);
+      const bool opaque = !setup.opaque.empty() && setup.opaque[i];
+      // A later rank drawn opaque (it stands in free space) takes the colour its ghost shows over
+      // the background, so it never looks stronger than the ranks before it.
+      const Eigen::Vector3f colour =
+          opaque ? Eigen::Vector3f(look.background + (rank.colour - look.background) * rank.opacity) : rank.colour;
+      instance.material = {rank.material, colour, std::max(0.02f, rank.roughness), rank.rim, rank.outline};
+      instance.opacity = opaque || setup.solid ? 1.0f : std::max(rank.opacity, 1e-3f);
       instance.desaturation = rank.desaturation;
       instance.id = poses[i].frame;
       instance.rank = poses[i].rank;

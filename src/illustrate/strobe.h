@@ -88,7 +88,10 @@ struct StrobeSetup {
   std::optional<Camera> camera;         // instead of the scene's camera rule
   std::optional<float> floor_height;    // instead of the floor rule
   std::vector<bool> opaque;             // empty, or one per pose: full opacity whatever the rank's
-                                        // material says (the strobe's poses in free space)
+                                        // material says (the strobe's poses in free space), in the
+                                        // colour the rank's ghost shows over the background
+  bool solid = false;                   // every pose at full opacity in its rank's own colour
+                                        // (a panel's lone pose)
   std::vector<Eigen::Vector3f> track;   // a direction cue's path (cues.h; heights ignored): the
                                         // automatic camera frames it too, on the floor in front
 };

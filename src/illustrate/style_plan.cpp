@@ -69,13 +69,14 @@ StylePlan plan_style(const SceneSpec& s) {
   p.composition.opaque_overlap = s.opaque_overlap.value_or(p.composition.opaque_overlap);
   p.composition.hide_limit = s.hide_limit.value_or(p.composition.hide_limit);
   p.composition.extra_poses = style_uses(s.style, StyleSetting::kExtraPoses) ? s.extra_poses.value_or(4) : 0;
-  p.probe = s.style == Style::kStrobe || s.style == Style::kExpanded || s.style == Style::kThumbnail ||
+  p.probe = s.style == Style::kAuto || s.style == Style::kStrobe || s.style == Style::kExpanded || s.style == Style::kThumbnail ||
             s.style == Style::kSegments;
   p.max_segments = s.max_segments.value_or(4);
 
   const int side = int_limit(Limit::kImageSide);
   std::pair<int, int> own{1280, 720};
   switch (s.style) {
+    case Style::kAuto:
     case Style::kStrobe:
     case Style::kPlain:
     case Style::kExpanded: p.poses = s.selection.poses.value_or(7); break;
@@ -136,6 +137,7 @@ StylePlan plan_style(const SceneSpec& s) {
     p.layout->page.background = p.background;
   }
   std::tie(p.width, p.height) = picture_size(s, own);
+  p.fit_height = (s.style == Style::kExpanded || s.style == Style::kAuto) && s.image.height <= 0;
   // A page drawn at another size keeps its proportions: margins, fonts, borders scale with it.
   p.page_scale = std::clamp(
       std::min(static_cast<double>(p.width) / own.first, static_cast<double>(p.height) / own.second), 0.3, 4.0);
@@ -150,5 +152,7 @@ StylePlan plan_style(const SceneSpec& s) {
                      std::to_string(p.spp) + " samples are too many samples: " + over_limit(Limit::kSamples));
   return p;
 }
+
+std::vector<std::string> bundled_layouts() { return layout_names(SYNOPSIS_LAYOUT_DIR); }
 
 }  // namespace synopsis

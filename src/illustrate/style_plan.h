@@ -5,6 +5,7 @@
 // what the style would not honour, so nothing asked for is dropped quietly.
 //
 //   style      poses (unset)     extra  probe  size (unset)                   spp   also uses
+//   auto       7                 4      yes    1280 x 720                     16    opaque_overlap, hide_limit
 //   strobe     7                 4      yes    1280 x 720                     16    opaque_overlap, hide_limit
 //   plain      7                 -      no     1280 x 720                     16
 //   expanded   7                 -      yes    1280 x 720                     16
@@ -14,7 +15,8 @@
 //   panels     the layout's      -      no     the layout's page              16    layout (grid-2x2)
 //   segments   4 a view          4      yes    1600 x 900                     16    opaque_overlap, hide_limit,
 //   max_segments (4)
-// "extra" is the strobe's extra candidates (kept only where they land in free space); "probe" a
+// Expanded and auto pictures of no given height are as tall as their laid-out row needs, at most
+// the style's proportions (fit_height). "extra" is the strobe's extra candidates (kept only where they land in free space); "probe" a
 // 320-pixel silhouette pass before the picture. One side of the size given keeps the style's
 // proportions. A page drawn at another size than its own scales its margins, gutters, fonts and
 // borders by page_scale.
@@ -42,11 +44,14 @@ namespace synopsis {
 inline constexpr int kPageMargin = 16;
 
 struct StylePlan {
-  Style style = Style::kStrobe;
+  Style style = Style::kAuto;
   int poses = 7;                   // the K poses shown (segments: in each view)
   CompositionOptions composition;  // extra_poses 0 where the style adds none
   bool probe = false;              // a silhouette pass first
   int width = 1280, height = 720;  // the whole picture or page, pixels
+  // expanded and auto with no height asked: when the poses are laid out, the height shrinks to
+  // the row they make (down to width / 4), so a wide row still shows large figures.
+  bool fit_height = false;
   int spp = 16;
   std::vector<int> rows;                                 // rows: poses per row
   std::optional<PageTemplate> layout;                    // strip, rows, panels: the page, scaled to its size
@@ -56,5 +61,8 @@ struct StylePlan {
 };
 
 StylePlan plan_style(const SceneSpec& scene);
+
+// The names of the layout templates the panels style finds by name (the repository's layout/).
+std::vector<std::string> bundled_layouts();
 
 }  // namespace synopsis

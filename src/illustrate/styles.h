@@ -1,7 +1,7 @@
 // styles.h — the style renderers run_render_job dispatches to (render_job.h describes what each
 // style shows). Internal to the illustrate stage.
 //
-//   render_picture_page plain, strobe, expanded, thumbnail: one picture of one clip
+//   render_picture_page auto, plain, strobe, expanded, thumbnail: one picture of one clip
 //                       (render_one_picture; also each view of the segments style, on its
 //                       part of the clip)                                         one_picture.cpp
 //   render_pose_panels  strip, rows, panels: one pose a panel                  panel_styles.cpp
@@ -15,6 +15,7 @@
 #include <optional>
 #include <vector>
 
+#include "illustrate/layout_choice.h"
 #include "illustrate/render_job.h"
 #include "illustrate/style_plan.h"
 #include "scene/material_file.h"
@@ -65,7 +66,8 @@ StyleRequest style_request(const SceneSpec& scene, const AspectOptions& aspects)
 struct StyleResult {
   KeyPoseResult key_poses;                     // every candidate; segments: none
   std::vector<PoseDecision> decisions;         // strobe and thumbnail only
-  std::optional<ExpandedLayoutReport> layout;  // expanded only
+  std::optional<ExpandedLayoutReport> layout;  // expanded (or auto or thumbnail laid out) only
+  std::optional<LayoutChoice> choice;          // auto and thumbnail only
   std::vector<ClipSegment> segments;           // segments only
   std::vector<PanelResult> panels;
   Page page;
@@ -76,12 +78,13 @@ struct OnePicture {
   KeyPoseResult key_poses;
   std::vector<PoseDecision> decisions;
   std::optional<ExpandedLayoutReport> layout;
+  std::optional<LayoutChoice> choice;
   PanelResult panel;  // rect = the whole picture
   Frame frame;
   RenderStats stats;  // the picture's and its probe's
 };
 
-// One picture of `plan`'s size; its style one of plain, strobe, expanded, thumbnail.
+// One picture of `plan`'s size; its style one of auto, plain, strobe, expanded, thumbnail.
 OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const StyleRequest& request,
                               const StylePlan& plan);
 // render_one_picture as a page of one panel, with the cues asked for.

@@ -224,6 +224,17 @@ PageTemplate scaled_template(PageTemplate t, double factor) {
   return t;
 }
 
+std::vector<std::string> layout_names(const std::string& layout_dir) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  std::vector<std::string> names;
+  if (fs::is_directory(layout_dir, ec))
+    for (const fs::directory_entry& e : fs::directory_iterator(layout_dir, ec))
+      if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 std::string find_layout(const std::string& name_or_path, const std::string& layout_dir) {
   namespace fs = std::filesystem;
   const std::string& n = name_or_path;
@@ -235,13 +246,8 @@ std::string find_layout(const std::string& name_or_path, const std::string& layo
   }
   const fs::path candidate = fs::path(layout_dir) / (n + ".json");
   if (fs::is_regular_file(candidate, ec)) return candidate.string();
-  std::vector<std::string> names;
-  if (fs::is_directory(layout_dir, ec))
-    for (const fs::directory_entry& e : fs::directory_iterator(layout_dir, ec))
-      if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
-  std::sort(names.begin(), names.end());
   std::string list;
-  for (const std::string& s : names) list += (list.empty() ? "" : ", ") + s;
+  for (const std::string& s : layout_names(layout_dir)) list += (list.empty() ? "" : ", ") + s;
   throw InputError("no layout named \"" + n + "\" in " + layout_dir + " (" +
                    (list.empty() ? std::string("none there") : "the layouts there: " + list) +
                    "; or give the path of a .json file)");

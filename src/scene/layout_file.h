@@ -128,6 +128,9 @@ PageTemplate scaled_template(PageTemplate layout, double factor);
 // ones that are, or for a path that does not exist.
 std::string find_layout(const std::string& name_or_path, const std::string& layout_dir);
 
+// The layout names in layout_dir (its .json files), sorted; none if it is missing.
+std::vector<std::string> layout_names(const std::string& layout_dir);
+
 // ---- Placement on a page of given pixels ------------------------------------------------------
 
 struct PanelPlace {

@@ -35,13 +35,14 @@
 //                                         a transparent picture
 //     "props": [{"obj": "props/box.obj", "translate": [0, 0, 0], "scale": 1, "rotate": 0,
 //                "colour": "#b0aaa0"}],   extra OBJ meshes in clip units; rotate: degrees about up
-//     "style": {"name": "strobe",          one of scene/style.h: strobe, plain, expanded,
+//     "style": {"name": "auto",            one of scene/style.h: auto (strobe or expanded,
+//                                          by the overlap), strobe, plain, expanded,
 //                                          thumbnail, strip, rows, panels, segments
 //               "materials": null, "outline": true,    materials: a materials file (default built in)
 //               "trajectory": false, "arrow": false,   direction cues (illustrate/cues.h)
-//               "opaque_overlap": 0.1, "hide_limit": 0.5,   strobe, thumbnail, segments: the
+//               "opaque_overlap": 0.1, "hide_limit": 0.5,   auto, strobe, thumbnail, segments: the
 //                                                           silhouette rules (composition.h)
-//               "extra_poses": 4,                      strobe, segments: candidates past K
+//               "extra_poses": 4,                      auto, strobe, segments: candidates past K
 //               "rows": [3, 5, 7],                     rows: the hierarchy, poses per row
 //               "layout": "grid-2x2",                  panels: a layout/ name or a layout file
 //               "max_segments": 4},                    segments: at most this many views
@@ -149,7 +150,7 @@ struct SceneSpec {
   FloorSpec floor;
   std::optional<Eigen::Vector3f> background;  // sRGB
   std::vector<PropSpec> props;
-  Style style = Style::kStrobe;
+  Style style = Style::kAuto;
   std::string materials;  // empty = built in
   bool outline = true;
   bool trajectory = false, arrow = false;

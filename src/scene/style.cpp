@@ -6,13 +6,15 @@ namespace synopsis {
 
 namespace {
 
-constexpr std::array<Style, 8> kStyles = {Style::kStrobe, Style::kPlain, Style::kExpanded, Style::kThumbnail,
-                                          Style::kStrip,  Style::kRows,  Style::kPanels,   Style::kSegments};
+constexpr std::array<Style, 9> kStyles = {Style::kAuto,  Style::kStrobe, Style::kPlain,
+                                          Style::kExpanded, Style::kThumbnail, Style::kStrip,
+                                          Style::kRows,  Style::kPanels, Style::kSegments};
 
 }  // namespace
 
 const char* style_name(Style style) {
   switch (style) {
+    case Style::kAuto: return "auto";
     case Style::kStrobe: return "strobe";
     case Style::kPlain: return "plain";
     case Style::kExpanded: return "expanded";
@@ -42,10 +44,12 @@ const std::vector<std::string>& style_names() {
 
 bool style_uses(Style style, StyleSetting setting) {
   switch (setting) {
-    case StyleSetting::kExtraPoses: return style == Style::kStrobe || style == Style::kSegments;
+    case StyleSetting::kExtraPoses:
+      return style == Style::kAuto || style == Style::kStrobe || style == Style::kSegments;
     case StyleSetting::kOpaqueOverlap:
     case StyleSetting::kHideLimit:
-      return style == Style::kStrobe || style == Style::kThumbnail || style == Style::kSegments;
+      return style == Style::kAuto || style == Style::kStrobe || style == Style::kThumbnail ||
+             style == Style::kSegments;
     case StyleSetting::kRows: return style == Style::kRows;
     case StyleSetting::kLayout: return style == Style::kPanels;
     case StyleSetting::kMaxSegments: return style == Style::kSegments;

@@ -14,16 +14,18 @@
 
 namespace synopsis {
 
-enum class Style { kStrobe, kPlain, kExpanded, kThumbnail, kStrip, kRows, kPanels, kSegments };
+enum class Style { kAuto, kStrobe, kPlain, kExpanded, kThumbnail, kStrip, kRows, kPanels, kSegments };
 
-const char* style_name(Style style);  // "strobe", ...
+// kAuto, the default, is a strobe or the expanded layout, whichever the measured overlap says
+// reads (illustrate/layout_choice.h); it uses the strobe's settings.
+const char* style_name(Style style);  // "auto", "strobe", ...
 std::optional<Style> find_style(std::string_view name);
 const std::vector<std::string>& style_names();  // every name, in the order above
 
 // The settings that only some styles use.
 enum class StyleSetting {
-  kExtraPoses,     // strobe, segments: candidates beyond the K poses
-  kOpaqueOverlap,  // strobe, thumbnail, segments: the silhouette composition's rules
+  kExtraPoses,     // auto, strobe, segments: candidates beyond the K poses
+  kOpaqueOverlap,  // auto, strobe, thumbnail, segments: the silhouette composition's rules
   kHideLimit,
   kRows,         // rows
   kLayout,       // panels

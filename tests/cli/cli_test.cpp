@@ -46,6 +46,25 @@ TEST(Cli, UsageErrorsExitTwoWithOneLine) {
   }
 }
 
+TEST(Cli, AMistypedOptionIsNamedFirstWithTheNearestOne) {
+  const Result r = run("render " + kWalk + " --sytle strip -o x.png");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "synopsis render: unknown option --sytle (did you mean --style?); see synopsis render --help\n");
+  const Result far = run("select " + kWalk + " --frobnicate");
+  EXPECT_EQ(far.exit_code, 2);
+  EXPECT_EQ(far.err, "synopsis select: unknown option --frobnicate; see synopsis select --help\n");
+  const Result value = run("batch dir --jbos=2");
+  EXPECT_EQ(value.err, "synopsis batch: unknown option --jbos (did you mean --jobs?); see synopsis batch --help\n");
+}
+
+TEST(Cli, HelpSaysWhatTheDefaultsAndFormatsAre) {
+  const Result render = run("render --help");
+  EXPECT_NE(render.out.find("required unless the scene file names its"), std::string::npos) << render.out;
+  EXPECT_NE(render.out.find("grid-2x2, grid-3x2, page-3rows, strip-4, strip-6"), std::string::npos) << render.out;
+  EXPECT_NE(render.out.find("auto (the default"), std::string::npos);
+  EXPECT_NE(run("eval --help").out.find("\"moments\": [{\"frame\": 715"), std::string::npos);
+}
+
 TEST(Cli, InfoJsonHasTheDocumentedShape) {
   const Result r = run("info " + kWalk + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -272,13 +291,16 @@ TEST(Cli, RenderWritesThePictureAndTheReportShape) {
   EXPECT_NE(mtl.find("newmtl"), std::string::npos);
 }
 
-TEST(Cli, TheStrobeReportsEveryCandidatesVerdict) {
+TEST(Cli, TheDefaultStyleSaysWhyAndAWalkIsAStrobeThatReportsEveryCandidatesVerdict) {
   const fs::path dir = testing::scratch_dir("cli_render_strobe");
   const Result r = run("render " + kWalk + kSmall + " -o " + (dir / "walk.png").string() + " --report " +
                        (dir / "walk.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("\n  auto strobe: the strobe would show 3 of the 3 poses"), std::string::npos) << r.out;
   const nlohmann::json j = nlohmann::json::parse(slurp(dir / "walk.json"));
-  EXPECT_EQ(j["style"], "strobe");
+  EXPECT_EQ(j["style"], "auto");
+  EXPECT_EQ(j["layout_choice"]["chosen"], "strobe");
+  EXPECT_EQ(j["layout_choice"]["left_out"], 0);
   ASSERT_EQ(j["candidates"].size(), 3u + 4u);  // --poses 3 and 4 extra candidates
   size_t shown = 0;
   for (const nlohmann::json& c : j["candidates"]) {
@@ -417,7 +439,7 @@ TEST(Cli, RenderRefusesPriorsItCannotHonour) {
   const Result too_many = run("render " + kWalk + kSmall + " --prior 61,121,181,241" + out);
   EXPECT_EQ(too_many.exit_code, 2);
   EXPECT_EQ(too_many.err,
-            "4 prior frames (--prior) but the strobe style shows 3 poses: give at most 3 prior frames, or more poses "
+            "4 prior frames (--prior) but the auto style shows 3 poses: give at most 3 prior frames, or more poses "
             "(--poses)\n");
   const Result bad = run("render " + kWalk + kSmall + " --prior 61,x" + out);
   EXPECT_EQ(bad.exit_code, 2);

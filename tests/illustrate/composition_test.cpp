@@ -45,7 +45,7 @@ TEST(Composition, APoseThatWouldBuryAMoreImportantOneIsLeftOut) {
   EXPECT_DOUBLE_EQ(d[1].hides, 1.0);
 }
 
-TEST(Composition, ExtraPosesAreAddedOnlyWhereTheSpaceIsFree) {
+TEST(Composition, ExtraPosesAreAddedOnlyWhereTheSpaceIsFreeAndAsGhosts) {
   Canvas c;
   c.fill(0, 0, 4);
   c.fill(1, 2, 6);    // extra, overlapping: not added
@@ -55,7 +55,7 @@ TEST(Composition, ExtraPosesAreAddedOnlyWhereTheSpaceIsFree) {
   o.extra_poses = 1;
   const auto d = compose_strobe(c.masks, 20, 10, 4, 1, o);
   EXPECT_EQ(states(d),
-            (std::vector<PoseState>{PoseState::kOpaque, PoseState::kLeftOut, PoseState::kOpaque, PoseState::kLeftOut}));
+            (std::vector<PoseState>{PoseState::kOpaque, PoseState::kLeftOut, PoseState::kGhost, PoseState::kLeftOut}));
 }
 
 TEST(Composition, LeftOutPosesDoNotCountAsPlaced) {

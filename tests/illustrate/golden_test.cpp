@@ -51,6 +51,8 @@ TEST(Golden, Thumbnail) { expect_golden("default.json", "thumbnail", 160, 90); }
 TEST(Golden, Strip) { expect_golden("default.json", "strip", 480, 150); }
 TEST(Golden, Rows) { expect_golden("default.json", "rows", 420, 320); }
 TEST(Golden, Panels) { expect_golden("default.json", "panels", 400, 300); }
+TEST(Golden, AutoLaysOutAJumpOnTheSpot) { expect_golden("in_place.json", "auto", 320, 0); }
+TEST(Golden, AutoOnAZUpSkeletonOfAnotherConvention) { expect_golden("other_skeleton.json", "auto", 320, 0); }
 TEST(Golden, Segments) { expect_golden("navigate.json", "segments", 400, 225, 4); }
 
 // A batch draws many pages in one process: what was drawn before must not change a page (hinted

@@ -35,6 +35,7 @@ const PictureSettings kSmall{200, 80, 4, true};
 
 SceneSpec small_scene() {
   SceneSpec s;
+  s.style = Style::kStrobe;
   s.clip = testing::source_path("scenes/clips/cmu_131_04_start_hop_stop.bvh");
   s.image.width = 200;
   s.image.height = 80;

@@ -31,7 +31,8 @@ TEST(StylePlan, EachStylesOwnSettings) {
     bool probe;
   };
   const Row table[] = {
-      {Style::kStrobe, 7, 4, 1280, 720, 16, true},         {Style::kPlain, 7, 0, 1280, 720, 16, false},
+      {Style::kAuto, 7, 4, 1280, 720, 16, true},           {Style::kStrobe, 7, 4, 1280, 720, 16, true},
+      {Style::kPlain, 7, 0, 1280, 720, 16, false},
       {Style::kExpanded, 7, 0, 1280, 720, 16, true},       {Style::kThumbnail, 3, 0, 320, 180, 8, true},
       {Style::kStrip, 7, 0, 240 * 7 + 32, 420, 16, false}, {Style::kRows, 7, 0, 200 * 7 + 32, 3 * 300 + 32, 16, false},
       {Style::kPanels, 4, 0, 1600, 1200, 16, false},       {Style::kSegments, 4, 4, 1600, 900, 16, true},
@@ -102,10 +103,10 @@ TEST(StylePlan, WhatIsAskedForIsHonoured) {
 TEST(StylePlan, WhatAStyleWouldNotHonourIsRefused) {
   SceneSpec s = of(Style::kPlain);
   s.opaque_overlap = 0.2;
-  EXPECT_EQ(refusal(s), "the plain style does not use opaque_overlap; it is for strobe, thumbnail or segments");
+  EXPECT_EQ(refusal(s), "the plain style does not use opaque_overlap; it is for auto, strobe, thumbnail or segments");
   s = of(Style::kThumbnail);
   s.extra_poses = 2;
-  EXPECT_EQ(refusal(s), "the thumbnail style does not use extra_poses; it is for strobe or segments");
+  EXPECT_EQ(refusal(s), "the thumbnail style does not use extra_poses; it is for auto, strobe or segments");
   s = of(Style::kStrobe);
   s.layout = "grid-2x2";
   EXPECT_EQ(refusal(s), "the strobe style does not use layout (--layout); it is for panels");

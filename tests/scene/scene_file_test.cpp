@@ -34,7 +34,7 @@ TEST(SceneFile, AClipAloneTakesEveryDefault) {
   EXPECT_EQ(s.image.width, 0);  // the style's own size
   EXPECT_FALSE(s.image.spp.has_value());
   EXPECT_TRUE(s.materials.empty());
-  EXPECT_EQ(s.style, Style::kStrobe);
+  EXPECT_EQ(s.style, Style::kAuto);
   EXPECT_FALSE(s.opaque_overlap || s.hide_limit || s.extra_poses || s.rows || s.layout || s.max_segments);
   EXPECT_TRUE(s.output.empty());
 }
@@ -101,17 +101,17 @@ TEST(SceneFile, EveryFieldIsRead) {
 TEST(SceneFile, KeysTheSceneWouldNotUseAreRefused) {
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"name": "plain", "opaque_overlap": 0.2}})"),
             "scenes/s.json: /style/opaque_overlap: expected no \"opaque_overlap\" for the plain style; it is for "
-            "strobe, thumbnail or segments");
+            "auto, strobe, thumbnail or segments");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"name": "thumbnail", "extra_poses": 2}})"),
-            "scenes/s.json: /style/extra_poses: expected no \"extra_poses\" for the thumbnail style; it is for strobe "
-            "or segments");
+            "scenes/s.json: /style/extra_poses: expected no \"extra_poses\" for the thumbnail style; it is for auto, "
+            "strobe or segments");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"layout": "grid-3x2"}})"),
-            "scenes/s.json: /style/layout: expected no \"layout\" for the strobe style; it is for panels");
+            "scenes/s.json: /style/layout: expected no \"layout\" for the auto style; it is for panels");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"name": "strip", "rows": [1, 2]}})"),
             "scenes/s.json: /style/rows: expected no \"rows\" for the strip style; it is for rows");
   EXPECT_EQ(
       error_of(R"({"clip": "a.bvh", "style": {"max_segments": 2}})"),
-      "scenes/s.json: /style/max_segments: expected no \"max_segments\" for the strobe style; it is for segments");
+      "scenes/s.json: /style/max_segments: expected no \"max_segments\" for the auto style; it is for segments");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"name": "thumbnail", "thumbnail_poses": 2}})"),
             "scenes/s.json: /style/thumbnail_poses: expected nothing here: the number of poses is /selection/poses for "
             "every style now");
@@ -152,7 +152,7 @@ TEST(SceneFile, BadScenesNameTheFieldAndWhatWasExpected) {
             "scenes/s.json: /selection/method: expected one of "
             "pose|rmds|mds|classical|pca|raw|uniform|simplify|kmedoids|salient, found \"best\"");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"name": "comic"}})"),
-            "scenes/s.json: /style/name: expected one of strobe|plain|expanded|thumbnail|strip|rows|panels|segments, "
+            "scenes/s.json: /style/name: expected one of auto|strobe|plain|expanded|thumbnail|strip|rows|panels|segments, "
             "found \"comic\"");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "rig": {"kind": "obj"}})"),
             "scenes/s.json: /rig/mesh: expected the character's OBJ file (a path) for \"kind\": \"obj\"");
