@@ -136,7 +136,11 @@ void run_eval(const EvalCommand& cmd) {
 void add_eval_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("eval", "Score every method against annotated key moments (paper Table 1)");
   auto state = std::make_shared<EvalCommand>();
-  cmd->add_option("ANNOTATIONS", state->annotations, "Annotations JSON (e.g. tests/annotations/key_moments.json)")
+  cmd->add_option("ANNOTATIONS", state->annotations,
+                  "Annotations JSON (e.g. tests/annotations/key_moments.json): {\"tolerance\": 0.1, \"clips\": "
+                  "[{\"clip\": \"path relative to the file\", \"split\": \"development\"|\"test\", \"rule\": "
+                  "\"...\", \"kind\": \"jumps\", \"moments\": [{\"frame\": 715, \"label\": \"apex\"}, ...]}, ...]}; "
+                  "a moment counts as caught by a pick within tolerance seconds, one pick a moment")
       ->required();
   state->analysis.add_to(cmd);
   cmd->add_option("--methods", state->methods, "Methods to score (default: all)")->delimiter(',');

@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/unknown_option.h"
 #include "util/error.h"
 
 int main(int argc, char** argv) {
@@ -27,7 +28,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "synopsis: " << e.what() << " (see synopsis --help)\n";
+    if (const std::optional<std::string> unknown = synopsis::cli::unknown_option_message(app, argc, argv))
+      std::cerr << *unknown << "\n";
+    else
+      std::cerr << "synopsis: " << e.what() << " (see synopsis --help)\n";
     return 2;
   } catch (const synopsis::cli::ExitStatus& e) {
     return e.code;
