@@ -1,10 +1,12 @@
 #include "illustrate/cues.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "util/error.h"
 
@@ -89,13 +91,19 @@ float track_lead(const Camera& camera, std::span<const TriangleMesh> meshes) {
 
 std::vector<PageMark> path_marks(const std::vector<Eigen::Vector3f>& path, float lead, const Camera& camera,
                                  const PageRect& rect, const PathStyle& style) {
-  // Towards the eye across the floor (for perspective, along the point's own azimuth, so a dot
-  // stays under its figure in the picture).
-  const auto towards = [&](const Eigen::Vector3f& p) {
-    Eigen::Vector3f d = camera.projection == Camera::Projection::kOrthographic ? Eigen::Vector3f(-camera.forward)
-                                                                               : Eigen::Vector3f(camera.eye - p);
-    d.y() = 0.0f;
-    return d.norm() < 1e-4f ? Eigen::Vector3f::Zero() : Eigen::Vector3f(d.normalized() * lead);
+  // Towards the eye across the floor, by `lead` of depth. Perspective: along the floor line whose
+  // points share the point's image column, so a dot stays under its figure (moving along the
+  // point's azimuth instead pulls every dot towards the picture's centre when the view looks down).
+  const Eigen::Vector3f ahead = Eigen::Vector3f(camera.forward.x(), 0.0f, camera.forward.z()).normalized();
+  const auto towards = [&](const Eigen::Vector3f& p) -> Eigen::Vector3f {
+    if (!ahead.allFinite()) return Eigen::Vector3f::Zero();
+    if (camera.projection == Camera::Projection::kOrthographic) return -ahead * lead;
+    Eigen::Vector3f along = (p - camera.eye).cross(camera.up).cross(Eigen::Vector3f::UnitY());
+    if (along.norm() < 1e-6f) return Eigen::Vector3f::Zero();
+    along.normalize();
+    const float closer = -along.dot(ahead);
+    if (std::abs(closer) < 1e-3f) return Eigen::Vector3f::Zero();
+    return along * (lead / closer);
   };
   const auto seen = [&](const Eigen::Vector3f& p, Eigen::Vector2d* out) {
     const ImagePoint q = project(camera, p + towards(p), rect.width, rect.height);
@@ -115,6 +123,12 @@ std::vector<PageMark> path_marks(const std::vector<Eigen::Vector3f>& path, float
       if (seen(*p, &q)) line.push_back(q);
   }
   line = thin(line, 2.0 * width);
+  const std::optional<Eigen::Vector2d> end = line.empty() ? std::nullopt : std::optional(line.back());
+  // With dots, the arrowhead goes past the last one instead of covering it.
+  if (style.line && style.arrow && !style.dots.empty() && line.size() >= 2) {
+    const Eigen::Vector2d along = (line.back() - line[line.size() - 2]).normalized();
+    if (along.allFinite()) line.push_back(line.back() + along * (4.0 * width + 6.0 + 2.2 * width));
+  }
   if (line.size() >= 2 && (style.line || style.arrow)) {
     PageMark m;
     m.kind = style.arrow ? PageMark::Kind::kArrow : PageMark::Kind::kLine;
@@ -130,19 +144,38 @@ std::vector<PageMark> path_marks(const std::vector<Eigen::Vector3f>& path, float
   const double radius = std::max(5.0, rect.height / 36.0);
   if (!style.start_label.empty() && !line.empty())
     marks.push_back(marker(line.front(), radius, style.colour, style.start_label, rect));
-  if (!style.end_label.empty() && !line.empty())
-    marks.push_back(marker(line.back(), radius, style.end_colour, style.end_label, rect));
+  if (!style.end_label.empty() && end)
+    marks.push_back(marker(*end, radius, style.end_colour, style.end_label, rect));
   return marks;
 }
 
 std::vector<PageMark> overview_marks(const std::vector<Eigen::Vector3f>& path,
                                      const std::vector<size_t>& segment_starts, const PageRect& rect, float min_span) {
   SYNOPSIS_CHECK(!path.empty() && !segment_starts.empty() && segment_starts.front() == 0);
-  // Seen from above: x to the right, z down the page (a right-handed view from +y, not a mirror).
-  Eigen::Vector2d low(path.front().x(), path.front().z()), high = low;
+  // Seen from above: x to the right, z down the page (a right-handed view from +y, not a mirror),
+  // then turned so the principal axis is horizontal and the first segment runs to the right.
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const Eigen::Vector3f& p : path) mean += Eigen::Vector2d(p.x(), p.z());
+  mean /= static_cast<double>(path.size());
+  Eigen::Matrix2d scatter = Eigen::Matrix2d::Zero();
   for (const Eigen::Vector3f& p : path) {
-    low = low.cwiseMin(Eigen::Vector2d(p.x(), p.z()));
-    high = high.cwiseMax(Eigen::Vector2d(p.x(), p.z()));
+    const Eigen::Vector2d d = Eigen::Vector2d(p.x(), p.z()) - mean;
+    scatter += d * d.transpose();
+  }
+  Eigen::Vector2d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvectors().col(1);
+  if (!axis.allFinite() || axis.norm() < 0.5) axis = Eigen::Vector2d::UnitX();
+  const size_t first_end = segment_starts.size() > 1 ? segment_starts[1] : path.size() - 1;
+  const Eigen::Vector3f first_move = path[first_end] - path.front();
+  if (axis.dot(Eigen::Vector2d(first_move.x(), first_move.z())) < 0.0) axis = -axis;
+  const Eigen::Vector2d across(-axis.y(), axis.x());  // the axis turned a quarter, as +x is to +z
+  const auto flat = [&](const Eigen::Vector3f& p) {
+    const Eigen::Vector2d d(p.x(), p.z());
+    return Eigen::Vector2d(d.dot(axis), d.dot(across));
+  };
+  Eigen::Vector2d low = flat(path.front()), high = low;
+  for (const Eigen::Vector3f& p : path) {
+    low = low.cwiseMin(flat(p));
+    high = high.cwiseMax(flat(p));
   }
   const double radius = std::max(5.0, rect.height / 30.0), margin = 2.0 * radius;
   const Eigen::Vector2d room(std::max(1.0, rect.width - 2.0 * margin), std::max(1.0, rect.height - 2.0 * margin));
@@ -153,9 +186,7 @@ std::vector<PageMark> overview_marks(const std::vector<Eigen::Vector3f>& path,
   const double scale = std::min(room.x() / span.x(), room.y() / span.y());
   const Eigen::Vector2d offset =
       Eigen::Vector2d(rect.x, rect.y) + Eigen::Vector2d::Constant(margin) + 0.5 * (room - scale * span);
-  const auto at = [&](const Eigen::Vector3f& p) {
-    return Eigen::Vector2d(offset + scale * (Eigen::Vector2d(p.x(), p.z()) - low));
-  };
+  const auto at = [&](const Eigen::Vector3f& p) { return Eigen::Vector2d(offset + scale * (flat(p) - low)); };
   const double width = std::max(2.0, rect.height / 110.0);
   std::vector<PageMark> marks, labels;
   for (size_t s = 0; s < segment_starts.size(); ++s) {

@@ -16,7 +16,10 @@
 //               first shown pose to the last)
 // Overview (overview_marks): the whole clip's path seen from above, fitted into a rect, each
 // segment in its colour with its number at its start and an arrowhead at the clip's end — the
-// map that relates a segmented clip's views. The segments' panels carry the same numbers.
+// map that relates a segmented clip's views. The segments' panels carry the same numbers. The map
+// is turned (a rotation about up, never a mirror) so that the path's principal axis is horizontal
+// and the first segment heads right, as the first view's poses do: the map reads the way the
+// views read, and a path that runs one way fills the panel's width.
 //
 // Every mark is clipped to its panel's rect. Line widths and marker sizes follow the panel's
 // height, so a thumbnail and a poster look alike.

@@ -163,6 +163,22 @@ TEST(Styles, CuesRunInFrontOfThePosesInsideThePicture) {
   }
   EXPECT_EQ(arrows, 1);
   EXPECT_EQ(dots, 4) << "a dot under each pose";
+  // Each dot under its own pose (within its box, in time order), and the arrowhead past the last.
+  std::vector<std::pair<int, std::array<int, 4>>> by_time;
+  for (const PoseReport& p : r.report.poses) by_time.emplace_back(p.frame, *p.bbox);
+  std::sort(by_time.begin(), by_time.end());
+  std::vector<double> dot_x;
+  double tip = 0.0;
+  for (const PageMark& m : r.page.marks) {
+    if (m.kind == PageMark::Kind::kMarker) dot_x.push_back(m.points.front().x());
+    if (m.kind == PageMark::Kind::kArrow) tip = m.points.back().x();
+  }
+  ASSERT_EQ(dot_x.size(), by_time.size());
+  for (size_t i = 0; i < dot_x.size(); ++i) {
+    EXPECT_GT(dot_x[i], by_time[i].second[0]) << i;
+    EXPECT_LT(dot_x[i], by_time[i].second[2]) << i;
+  }
+  EXPECT_GT(tip, dot_x.back() + 2.0 * r.page.marks.front().width) << "the head does not cover the last dot";
 }
 
 TEST(Styles, SegmentsGiveAWindingWalkOneViewAPartAndAMap) {
