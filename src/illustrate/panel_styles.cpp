@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "illustrate/cues.h"
+#include "illustrate/feature_panel.h"
 #include "illustrate/page_text.h"
 #include "illustrate/panel_camera.h"
 #include "illustrate/styles.h"
@@ -48,7 +49,16 @@ StyleResult render_pose_panels(const StyleInputs& in, const Clip& clip, const St
 
   KeyPoseOptions selection = request.selection;
   selection.selection.poses = plan.poses;
+  // A page with a feature panel takes its poses from a longer ranking, so that rank 1 lands there
+  // (not with priors: they are shown whatever side of rank 1 they fall on).
+  const std::optional<int> feature =
+      plan.style == Style::kPanels && selection.prior_frames.empty() ? feature_panel(placement) : std::nullopt;
+  if (feature) {
+    const int frames = static_cast<int>(analysis_file_frames(clip.skeleton, clip.motion, selection.aspects).size());
+    selection.selection.poses = std::max(plan.poses, std::min(frames, 3 * plan.poses));
+  }
   out.key_poses = find_key_poses(clip, selection);
+  if (feature) out.key_poses.poses = poses_around(out.key_poses.poses, plan.poses, *feature);
   std::vector<KeyPose> by_time = out.key_poses.poses;
   std::stable_sort(by_time.begin(), by_time.end(),
                    [](const KeyPose& a, const KeyPose& b) { return a.frame < b.frame; });
