@@ -28,8 +28,24 @@ int side_of(const std::string& name) {
   const char a = name[0], b = name[1];
   if (name.rfind("Left", 0) == 0 || (a == 'L' && std::isupper(static_cast<unsigned char>(b))) || (a == 'l' && b != 'o'))
     return 1;
-  if (name.rfind("Right", 0) == 0 || (a == 'R' && std::isupper(static_cast<unsigned char>(b))) || a == 'r') return 2;
+  if (name.rfind("Right", 0) == 0 || (a == 'R' && std::isupper(static_cast<unsigned char>(b))) || (a == 'r' && b != 'o'))
+    return 2;
   return 0;
+}
+
+// The head, without reading names: the highest centre joint with no child in the rest pose
+// (which the clip's convention keeps upright, motion/convention.h); -1 for a skeleton without one.
+int head_of(const Skeleton& skeleton, const std::vector<int>& sides) {
+  std::vector<bool> parent(skeleton.parents.size(), false);
+  for (const int p : skeleton.parents)
+    if (p >= 0) parent[static_cast<size_t>(p)] = true;
+  const WorldPose rest = rest_pose(skeleton);
+  int head = -1;
+  for (int j = 0; j < skeleton.joint_count(); ++j) {
+    if (parent[static_cast<size_t>(j)] || sides[static_cast<size_t>(j)] != 0 || skeleton.parents[j] < 0) continue;
+    if (head < 0 || rest.positions[static_cast<size_t>(j)].y() > rest.positions[static_cast<size_t>(head)].y()) head = j;
+  }
+  return head;
 }
 
 // The render's view (strobe.h, framing.h's motion_axis): x along the principal floor axis of the
@@ -91,6 +107,7 @@ void write_pose_sheet(const std::string& path, const Clip& clip, const KeyPoseRe
   sheet.title = clip_name(clip) + " — " + std::to_string(result.poses.size()) + " key poses in time order";
   sheet.skeleton.parents = clip.skeleton.parents;
   for (const std::string& name : clip.skeleton.names) sheet.skeleton.sides.push_back(side_of(name));
+  sheet.skeleton.head = head_of(clip.skeleton, sheet.skeleton.sides);
   std::vector<KeyPose> by_time = result.poses;
   std::sort(by_time.begin(), by_time.end(), [](const KeyPose& a, const KeyPose& b) { return a.frame < b.frame; });
   char label[96];

@@ -17,8 +17,11 @@ namespace {
 
 using namespace figure;
 
+// Centre ink, left teal, right purple (ColorBrewer Dark2): apart from the renders' rank colours.
 constexpr double kSideColours[3][3] = {
-    {kInk, kInk, kInk}, {31 / 255.0, 119 / 255.0, 180 / 255.0}, {230 / 255.0, 110 / 255.0, 20 / 255.0}};
+    {kInk, kInk, kInk}, {27 / 255.0, 158 / 255.0, 119 / 255.0}, {117 / 255.0, 112 / 255.0, 179 / 255.0}};
+constexpr double kHeadRadius = 0.06;  // of the tallest pose
+constexpr const char* kLegend = "teal: left \xc2\xb7 purple: right";  // the spine's ink and the head's disc say themselves
 
 // s centred on x, its ink's vertical middle at y.
 void centred_text(cairo_t* cr, const std::string& s, double x, double y) {
@@ -71,10 +74,11 @@ double fit_scale(double width, double height, double box_width, double box_heigh
 
 // ---- Drawing
 
-// One pose's bones, the world point (mid_x, ground) at pixel (x, y), `scale` pixels per unit.
-// The farthest bones first, so that near limbs cross over far ones as they would in a picture.
-void draw_bones(cairo_t* cr, const PoseSheet& sheet, const Projection& points, double mid_x, double ground, double x,
-                double y, double scale) {
+// One pose's bones and head, the world point (mid_x, ground) at pixel (x, y), `scale` pixels per
+// unit, the head disc `head_radius` pixels. The farthest bones first, so that near limbs cross
+// over far ones as they would in a picture. Returns the pixel above the pose's highest joint.
+Eigen::Vector2d draw_bones(cairo_t* cr, const PoseSheet& sheet, const Projection& points, double mid_x, double ground,
+                           double x, double y, double scale, double head_radius) {
   const std::vector<int>& parents = sheet.skeleton.parents;
   std::vector<int> bones;  // by child joint
   for (int j = 0; j < static_cast<int>(parents.size()); ++j)
@@ -95,6 +99,24 @@ void draw_bones(cairo_t* cr, const PoseSheet& sheet, const Projection& points, d
     cairo_line_to(cr, b.x(), b.y());
     cairo_stroke(cr);
   }
+  Eigen::Vector2d top = pixel(0);
+  for (int j = 0; j < static_cast<int>(parents.size()); ++j)
+    if (pixel(j).y() < top.y()) top = pixel(j);
+  const int head = sheet.skeleton.head;
+  if (head >= 0) {
+    Eigen::Vector2d along = pixel(head) - pixel(parents[head]);
+    along = along.norm() > 1e-9 ? Eigen::Vector2d(along.normalized()) : Eigen::Vector2d(0.0, -1.0);
+    const Eigen::Vector2d c = pixel(head) + 0.7 * head_radius * along;
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, c.x(), c.y(), head_radius, 0.0, 2.0 * M_PI);
+    cairo_set_source_rgb(cr, 1.0, 1.0, 1.0);
+    cairo_fill_preserve(cr);
+    cairo_set_source_rgb(cr, kInk, kInk, kInk);
+    cairo_set_line_width(cr, kPoseBoneWidth * 0.8);
+    cairo_stroke(cr);
+    if (c.y() - head_radius < top.y()) top = {c.x(), c.y() - head_radius};
+  }
+  return top;
 }
 
 void ground_line(cairo_t* cr, double x0, double x1, double y) {
@@ -113,6 +135,7 @@ void check_sheet(const PoseSheet& sheet) {
   for (size_t j = 0; j < joints; ++j) SYNOPSIS_CHECK(k.parents[j] >= -1 && k.parents[j] < static_cast<int>(j));
   SYNOPSIS_CHECK(k.sides.empty() || k.sides.size() == joints);
   SYNOPSIS_CHECK(std::all_of(k.sides.begin(), k.sides.end(), [](int s) { return s >= 0 && s <= 2; }));
+  SYNOPSIS_CHECK(k.head == -1 || (k.head >= 0 && k.head < static_cast<int>(joints) && k.parents[k.head] >= 0));
   for (const StickPose& pose : sheet.poses) {
     SYNOPSIS_CHECK(pose.joints.size() == joints && pose.rank >= 1);
     SYNOPSIS_CHECK(
@@ -144,17 +167,22 @@ void write_pose_sheet_png(const std::filesystem::path& path, const PoseSheet& sh
   const double ground = all.y0;
   constexpr double kInnerWidth = kPoseCellWidth - 2 * kPoseCellMargin,
                    kInnerHeight = kPoseCellHeight - 2 * kPoseCellMargin;
-  const double scale = fit_scale(widest, all.y1 - ground, kInnerWidth, kInnerHeight);
+  // The head's disc reaches 1.7 radii above its joint: room for it inside the cell.
+  const double headroom = sheet.skeleton.head >= 0 ? 1.0 + 1.7 * kHeadRadius : 1.0;
+  const double scale = fit_scale(widest, (all.y1 - ground) * headroom, kInnerWidth, kInnerHeight);
 
   // The title may need more width than the cells; measure it on a scratch surface first.
   const Surface scratch(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1));
   const Context measure = canvas(scratch.get());
   set_font(measure.get(), 16, true);
-  const double title_width = text_width(measure.get(), sheet.title);
-  const int width = std::max(columns * kPoseCellWidth, static_cast<int>(std::ceil(title_width)) + 2 * kPoseCellMargin);
+  double text = text_width(measure.get(), sheet.title);
+  set_font(measure.get(), 12);
+  text = std::max(text, text_width(measure.get(), kLegend));
+  const int width = std::max(columns * kPoseCellWidth, static_cast<int>(std::ceil(text)) + 2 * kPoseCellMargin);
   const double left = (width - columns * kPoseCellWidth) / 2.0;
   const int row_height = kPoseCellHeight + kPoseLabelHeight;
-  const int height = kPoseSheetTitleHeight + rows * row_height + (sheet.strobe ? row_height : 0);
+  const int height = kPoseSheetTitleHeight + rows * row_height + (sheet.strobe ? row_height : 0) + kPoseLabelHeight;
+  const double head_radius = std::max(3.0, kHeadRadius * (all.y1 - ground) * scale);
 
   const Surface surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, width, height));
   const Context context = white_canvas(surface.get());
@@ -167,7 +195,8 @@ void write_pose_sheet_png(const std::filesystem::path& path, const PoseSheet& sh
     const double x0 = left + (i % columns) * kPoseCellWidth, y0 = kPoseSheetTitleHeight + (i / columns) * row_height;
     const double ground_y = y0 + kPoseCellHeight - kPoseCellMargin;
     ground_line(cr, x0 + kPoseCellMargin / 2.0, x0 + kPoseCellWidth - kPoseCellMargin / 2.0, ground_y);
-    draw_bones(cr, sheet, points[i], extent_of(points[i]).mid_x(), ground, x0 + kPoseCellWidth / 2.0, ground_y, scale);
+    draw_bones(cr, sheet, points[i], extent_of(points[i]).mid_x(), ground, x0 + kPoseCellWidth / 2.0, ground_y, scale,
+               head_radius);
     cairo_set_source_rgb(cr, kInk, kInk, kInk);
     set_font(cr, 12);
     centred_text(cr, sheet.poses[i].label, x0 + kPoseCellWidth / 2.0,
@@ -190,11 +219,18 @@ void write_pose_sheet_png(const std::filesystem::path& path, const PoseSheet& sh
                      [&](int a, int b) { return sheet.poses[a].rank < sheet.poses[b].rank; });
     for (int k = n - 1; k >= 0; --k) {
       cairo_push_group(cr);
-      draw_bones(cr, sheet, points[order[k]], all.mid_x(), ground, width / 2.0, ground_y, strobe_scale);
+      const Eigen::Vector2d top = draw_bones(cr, sheet, points[order[k]], all.mid_x(), ground, width / 2.0, ground_y,
+                                             strobe_scale, head_radius * strobe_scale / scale);
+      cairo_set_source_rgb(cr, kInk, kInk, kInk);
+      set_font(cr, 11, true);
+      centred_text(cr, std::to_string(sheet.poses[order[k]].rank), top.x(), top.y() - 9);
       cairo_pop_group_to_source(cr);
       cairo_paint_with_alpha(cr, n > 1 ? 1.0 - (1.0 - kStrobeMinOpacity) * k / (n - 1) : 1.0);
     }
   }
+  cairo_set_source_rgb(cr, kInk, kInk, kInk);
+  set_font(cr, 12);
+  centred_text(cr, kLegend, width / 2.0, height - kPoseLabelHeight / 2.0 - 2);
   write_png(path, surface.get(), sheet.title);
 }
 

@@ -12,27 +12,35 @@
 //           linearly down to kStrobeMinOpacity for the last. The row uses the cells' scale, or a
 //           smaller one if the motion travels wider than the row.
 //   bones   a line from each joint's parent to the joint, in the joint's side colour: centre
-//           ink, left blue, right orange; drawn far to near (depth along right x up, towards
-//           the viewer), so near limbs cross over far ones. The ground line is light grey.
+//           ink, left teal, right purple (not the renders' rank colours, orange and blue, so
+//           that sides and ranks are never confused); drawn far to near (depth along right x
+//           up, towards the viewer), so near limbs cross over far ones. The head joint, if
+//           given, is a white disc outlined in ink (radius 6 % of the tallest pose), beyond the
+//           joint along its bone. The ground line is light grey.
+//   ranks   in the strobe row, each pose's rank number above its highest joint, faded as it is.
+//   legend  a last line saying which colour is which side.
 //   view    orthographic: a point p lands at screen x = p · view.right and screen y = p · view.up
 //           (y up). The caller picks the axes, e.g. y = up and x along the principal motion
 //           axis, so that the camera looks perpendicular to it (paper section 6).
 //
-// Layout, in pixels: the sheet is columns x kPoseCellWidth wide (wider if the title needs it,
+// Layout, in pixels: the sheet is columns x kPoseCellWidth wide (wider if the title or the legend needs it,
 // the cells then centred), a title band of kPoseSheetTitleHeight, then rows of cells, each
 // kPoseCellHeight for the figure plus kPoseLabelHeight for its label, then the strobe row (as
-// tall as a row of cells, its ground line at the same height within it). With the pose's
+// tall as a row of cells, its ground line at the same height within it), then the legend line
+// (kPoseLabelHeight). With the pose's
 // x-middle m, the lowest joint height g over all poses and the scale s:
 //   pixel x = cell left + kPoseCellWidth / 2 + (x - m) s
 //   pixel y = cell top + kPoseCellHeight - kPoseCellMargin - (y - g) s
-// s makes the widest pose and the tallest (above g) fit inside kPoseCellMargin of the cell. The
+// s makes the widest pose and the tallest (above g; with a head, 1.7 disc radii taller) fit inside
+// kPoseCellMargin of the cell. The
 // strobe row maps the same way with m the middle of all poses together, centred on the sheet.
 //
 // Output: 8-bit sRGB PNG with the title as its Description (png.h); the bytes depend only on the
 // inputs.
 //
 // Errors: SYNOPSIS_CHECK (these inputs come from synopsis itself) fails for no poses; a skeleton
-// with no joints, or whose parents do not precede their joints or whose sides are not 0, 1 or 2, one per joint; a
+// with no joints, or whose parents do not precede their joints or whose sides are not 0, 1 or 2, one per joint, or
+// whose head is not -1 or a joint with a parent; a
 // pose with another number of joints or a position that is not finite; a rank below 1; view axes
 // that are not orthogonal unit vectors; columns < 0. Output failures throw InputError.
 #pragma once
@@ -49,6 +57,7 @@ namespace synopsis {
 struct StickSkeleton {
   std::vector<int> parents;  // per joint: -1 for a root, else a joint before it
   std::vector<int> sides;    // per joint: 0 centre, 1 left, 2 right; empty = all centre
+  int head = -1;             // the joint drawn as a head, or -1
 };
 
 struct StickPose {

@@ -52,7 +52,8 @@ TEST(StickFigures, TwoJointPoseIsADarkSegmentOnWhite) {
   write_pose_sheet_png(path, two_joint_sheet());
   const Png png = read_figure_png(path);
   ASSERT_EQ(png.width, kPoseCellWidth);
-  ASSERT_EQ(png.height, kPoseSheetTitleHeight + kPoseCellHeight + kPoseLabelHeight);
+  ASSERT_EQ(png.height, kPoseSheetTitleHeight + kPoseCellHeight + kPoseLabelHeight + kPoseLabelHeight)
+      << "a row of cells and the legend";
   EXPECT_EQ(png.description, "two");
   // The bone, kPoseBoneWidth = 3 pixels wide, from the ground line up to the tallest height:
   // the two columns either side of the centre are ink along its whole length.
@@ -78,9 +79,33 @@ TEST(StickFigures, SidesHaveTheirColours) {
   const Png png = read_figure_png(path);
   const double scale = kPoseCellWidth - 2.0 * kPoseCellMargin;  // pixels per unit
   const int x = centre_x(0), dx = static_cast<int>(scale / 4), y = kGroundY - static_cast<int>(scale / 2);
-  EXPECT_TRUE(is(png.at(x - dx, y), 31, 119, 180));  // midpoint of the left bone: blue
-  EXPECT_TRUE(is(png.at(x + dx, y), 230, 110, 20));  // of the right bone: orange
+  EXPECT_TRUE(is(png.at(x - dx, y), 27, 158, 119));   // midpoint of the left bone: teal
+  EXPECT_TRUE(is(png.at(x + dx, y), 117, 112, 179));  // of the right bone: purple
   EXPECT_TRUE(white(png.at(x, y)));
+}
+
+TEST(StickFigures, TheHeadIsADiscBeyondItsJointAndTheLegendSaysSo) {
+  PoseSheet sheet = two_joint_sheet();
+  sheet.skeleton = {{-1, 0}, {0, 0}, 1};
+  const fs::path path = testing::scratch_dir("sticks_head") / "sheet.png";
+  write_pose_sheet_png(path, sheet);
+  const Png png = read_figure_png(path);
+  // With a head the figure shrinks to leave the disc room: 1.7 radii of 6 % of its height.
+  const double height = kFigureHeight / (1.0 + 1.7 * 0.06), r = 0.06 * height;
+  const int x = kPoseCellWidth / 2 + (png.width - kPoseCellWidth) / 2;  // the legend widens the sheet
+  const double top = kGroundY - height, centre_y = top - 0.7 * r;
+  const auto dark = [&](double px, double py) {
+    return png.at(static_cast<int>(std::floor(px)), static_cast<int>(std::floor(py))).r < 128;
+  };
+  EXPECT_TRUE(white(png.at(x, static_cast<int>(centre_y)))) << "filled white";
+  EXPECT_TRUE(dark(x + 0.5, centre_y - r)) << "outlined in ink";
+  EXPECT_TRUE(dark(x + r, centre_y));
+  EXPECT_FALSE(dark(x + 0.5, centre_y - r - 4.0)) << "nothing beyond the outline";
+  EXPECT_GT(centre_y - r, kPoseSheetTitleHeight) << "the disc stays in its cell";
+  int ink = 0;  // the legend: a line of text in the last band
+  for (int y = png.height - kPoseLabelHeight; y < png.height; ++y)
+    for (int x2 = 0; x2 < png.width; ++x2) ink += png.at(x2, y).r < 128;
+  EXPECT_GT(ink, 100);
 }
 
 TEST(StickFigures, CellsShareOneScaleAndGroundLine) {
@@ -105,7 +130,7 @@ TEST(StickFigures, StrobeShowsTruePositionsFadingWithRank) {
   write_pose_sheet_png(path, sheet);
   const Png png = read_figure_png(path);
   const int row = kPoseCellHeight + kPoseLabelHeight;
-  ASSERT_EQ(png.height, kPoseSheetTitleHeight + 2 * row);
+  ASSERT_EQ(png.height, kPoseSheetTitleHeight + 2 * row + kPoseLabelHeight);
   // The poses are 1 unit apart: at the cells' scale (the strobe row is wide enough), centred.
   const int y = kGroundY + row - kFigureHeight / 2;
   const int x_rank1 = kPoseCellWidth - kFigureHeight / 2, x_rank2 = kPoseCellWidth + kFigureHeight / 2;
