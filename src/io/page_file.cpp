@@ -8,8 +8,11 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <iomanip>
 #include <limits>
 #include <numbers>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -193,18 +196,23 @@ void draw_mark(cairo_t* cr, const PageMark& mark) {
   cairo_restore(cr);
 }
 
-void draw_text(cairo_t* cr, const PageText& text) {
-  if (text.text.empty() || text.size <= 0.0) return;
-  cairo_save(cr);
-  clip_to(cr, text.clip);
+// Where a text's baseline starts, in whole pixels (as figure::text places its text: the glyphs
+// come out the same wherever the anchor falls); the font set on cr.
+Eigen::Vector2d text_origin(cairo_t* cr, const PageText& text) {
   figure::set_font(cr, text.size, text.bold);
   cairo_text_extents_t e;
   cairo_text_extents(cr, text.text.c_str(), &e);
   const double f = text.align == PageText::Align::kLeft ? 0.0 : text.align == PageText::Align::kCentre ? 0.5 : 1.0;
+  return {std::round(text.x - f * e.x_advance), std::round(text.y)};
+}
+
+void draw_text(cairo_t* cr, const PageText& text) {
+  if (text.text.empty() || text.size <= 0.0) return;
+  cairo_save(cr);
+  clip_to(cr, text.clip);
+  const Eigen::Vector2d at = text_origin(cr, text);
   set_colour(cr, text.colour);
-  // Whole-pixel baselines, as figure::text places its text: the glyphs come out the same wherever
-  // the anchor falls.
-  cairo_move_to(cr, std::round(text.x - f * e.x_advance), std::round(text.y));
+  cairo_move_to(cr, at.x(), at.y());
   cairo_show_text(cr, text.text.c_str());
   cairo_restore(cr);
 }
@@ -214,11 +222,13 @@ bool has_overlay(const Page& page) {
          std::any_of(page.panels.begin(), page.panels.end(), [](const PagePanel& p) { return p.border_width > 0.0; });
 }
 
-// Everything of the page that is not a panel's pixels, in page.h's order.
-void draw_overlay(cairo_t* cr, const Page& page) {
+// Everything of the page that is not a panel's pixels, in page.h's order (the texts last, unless
+// the caller writes them itself).
+void draw_overlay(cairo_t* cr, const Page& page, bool texts = true) {
   for (const PagePanel& panel : page.panels) draw_border(cr, panel);
   for (const PageMark& mark : page.marks) draw_mark(cr, mark);
-  for (const PageText& text : page.texts) draw_text(cr, text);
+  if (texts)
+    for (const PageText& text : page.texts) draw_text(cr, text);
   SYNOPSIS_CHECK_EQ(cairo_status(cr), CAIRO_STATUS_SUCCESS);
 }
 
@@ -311,6 +321,37 @@ std::string renumber_svg_surfaces(const std::string& svg) {
   return out.append(svg, copied, std::string::npos);
 }
 
+// cairo's SVG surface draws text as glyph outlines; a figure's text should be selectable and
+// searchable, so the page's texts are written as <text> elements (on top, as they are drawn last)
+// at the places cairo would put them.
+std::string with_svg_texts(const std::string& svg, const Page& page) {
+  const size_t end = svg.rfind("</svg>");
+  if (end == std::string::npos || page.texts.empty()) return svg;
+  const Surface scratch(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1));
+  const Context measure = figure::canvas(scratch.get());
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(2);
+  int clips = 0;
+  for (const PageText& text : page.texts) {
+    if (text.text.empty() || text.size <= 0.0) continue;
+    const Eigen::Vector2d at = text_origin(measure.get(), text);
+    std::string clip;
+    if (text.clip) {
+      const std::string id = "text-clip" + std::to_string(++clips);
+      out << "<clipPath id=\"" << id << "\"><rect x=\"" << text.clip->x << "\" y=\"" << text.clip->y << "\" width=\""
+          << text.clip->width << "\" height=\"" << text.clip->height << "\"/></clipPath>\n";
+      clip = " clip-path=\"url(#" + id + ")\"";
+    }
+    const auto byte = [](float c) { return static_cast<int>(std::lround(std::clamp(c, 0.0f, 1.0f) * 255.0f)); };
+    char fill[8];
+    std::snprintf(fill, sizeof fill, "#%02x%02x%02x", byte(text.colour[0]), byte(text.colour[1]), byte(text.colour[2]));
+    out << "<text x=\"" << at.x() << "\" y=\"" << at.y() << "\" font-family=\"" << figure::kFont
+        << ", sans-serif\" font-size=\"" << text.size << "px\"" << (text.bold ? " font-weight=\"bold\"" : "")
+        << " fill=\"" << fill << "\"" << clip << " xml:space=\"preserve\">" << xml_escaped(text.text) << "</text>\n";
+  }
+  return svg.substr(0, end) + out.str() + svg.substr(end);
+}
+
 std::string with_svg_title(const std::string& svg, const std::string& title) {
   if (title.empty()) return svg;
   const size_t open = svg.find("<svg");
@@ -349,12 +390,12 @@ std::string vector_page(const Page& page, const ImageMetadata& metadata, bool pd
       cairo_rectangle(cr.get(), panel.rect.x, panel.rect.y, panel.rect.width, panel.rect.height);
       cairo_fill(cr.get());
     }
-    draw_overlay(cr.get(), page);
+    draw_overlay(cr.get(), page, pdf);
   }
   cairo_surface_finish(surface.get());
   SYNOPSIS_CHECK_EQ(cairo_surface_status(surface.get()), CAIRO_STATUS_SUCCESS);
   if (pdf) return bytes;
-  return with_svg_title(renumber_svg_surfaces(bytes), title);
+  return with_svg_title(with_svg_texts(renumber_svg_surfaces(bytes), page), title);
 }
 
 }  // namespace

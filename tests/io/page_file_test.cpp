@@ -424,6 +424,15 @@ TEST(PageFile, SvgHasTheTitleTheSizeAndTheEmbeddedPanels) {
   EXPECT_NE(svg.find("<image"), std::string::npos);
   EXPECT_NE(svg.find("data:image/png;base64,"), std::string::npos);
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
+  // Text stays text (selectable, searchable), at whole pixels, bold, in its colour.
+  const size_t text = svg.find("<text ");
+  ASSERT_NE(text, std::string::npos);
+  const std::string element = svg.substr(text, svg.find("</text>", text) - text);
+  EXPECT_NE(element.find("font-family=\"DejaVu Sans, sans-serif\""), std::string::npos) << element;
+  EXPECT_NE(element.find("font-weight=\"bold\""), std::string::npos) << element;
+  EXPECT_NE(element.find("fill=\"#000000\""), std::string::npos) << element;
+  EXPECT_NE(element.find("y=\"9.00\""), std::string::npos) << element;
+  EXPECT_NE(element.find(">hop &amp; &lt;stop&gt;"), std::string::npos) << element;
   // Every element opened is closed: a crude well-formedness check without an XML parser.
   EXPECT_EQ(std::count(svg.begin(), svg.end(), '<'), std::count(svg.begin(), svg.end(), '>'));
 }
