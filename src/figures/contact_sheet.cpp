@@ -44,24 +44,39 @@ std::string fitted(cairo_t* cr, const std::string& s, double width) {
   return "\u2026";
 }
 
-// A path at most `width` wide: whole if it fits, else its file name after "…/", else the file
-// name with "…" in its middle (keeping how it starts, e.g. CMU's subject and trial, and ends).
+// prefix + name with "…" in the name's middle (keeping how it starts, e.g. CMU's subject and
+// trial, and how it ends, its extension), at most `width` wide and keeping at least `keep` code
+// points of the name; empty if none fits.
+std::string middle_elided(cairo_t* cr, const std::string& prefix, const std::string& name, double width, size_t keep) {
+  std::vector<size_t> starts;  // code point boundaries
+  for (size_t i = 0; i < name.size(); ++i)
+    if (!continuation(name[i])) starts.push_back(i);
+  const size_t n = starts.size();
+  for (size_t drop = 1; drop < n && n - drop >= keep; ++drop) {
+    const size_t head = (n - drop + 1) / 2, tail = n - drop - head;
+    const std::string shown =
+        prefix + name.substr(0, starts[head]) + "\u2026" + (tail ? name.substr(starts[n - tail]) : "");
+    if (text_width(cr, shown) <= width) return shown;
+  }
+  return {};
+}
+
+// A path at most `width` wide: whole if it fits; else its folder (the one holding the file) kept
+// and the file name elided in its middle, so that clips of two folders stay apart; else the name
+// alone, elided in its middle.
 std::string fitted_path(cairo_t* cr, const std::string& path, double width) {
   if (text_width(cr, path) <= width) return path;
   const size_t slash = path.rfind('/');
   const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  if (slash != std::string::npos && text_width(cr, "\u2026/" + name) <= width) return "\u2026/" + name;
-  // Code point boundaries of the name; keep `head` from the start and `tail` from the end.
-  std::vector<size_t> starts;
-  for (size_t i = 0; i < name.size(); ++i)
-    if (!continuation(name[i])) starts.push_back(i);
-  const size_t n = starts.size();
-  for (size_t drop = 1; drop < n; ++drop) {
-    const size_t head = (n - drop + 1) / 2, tail = n - drop - head;
-    const std::string shown = name.substr(0, starts[head]) + "\u2026" + (tail ? name.substr(starts[n - tail]) : "");
-    if (text_width(cr, shown) <= width) return shown;
+  if (slash != std::string::npos) {
+    const size_t before = slash == 0 ? std::string::npos : path.rfind('/', slash - 1);
+    const size_t from = before == std::string::npos ? 0 : before + 1;
+    const std::string prefix = (from == 0 ? "" : "\u2026/") + path.substr(from, slash - from) + "/";
+    if (text_width(cr, prefix + name) <= width) return prefix + name;
+    if (std::string shown = middle_elided(cr, prefix, name, width, 8); !shown.empty()) return shown;
   }
-  return "\u2026";
+  const std::string shown = middle_elided(cr, "", name, width, 1);
+  return shown.empty() ? "\u2026" : shown;
 }
 
 // s centred on x (by its advance), its baseline at y: captions line up whatever their glyphs.
@@ -201,6 +216,13 @@ void write_contact_sheet(const std::filesystem::path& path, const std::vector<Co
     centred_on_baseline(cr, fitted_path(cr, e.name, c.width), c.x + c.width / 2.0, c.y + 4 + kCaptionSize);
   }
   write_png(path, surface.get(), options.title);
+}
+
+std::string contact_sheet_caption(const std::string& name, double width) {
+  const Surface scratch(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1));
+  const Context cr = canvas(scratch.get());
+  set_font(cr.get(), kCaptionSize);
+  return fitted_path(cr.get(), name, width);
 }
 
 std::optional<ImageMetadata> read_image_metadata(const std::filesystem::path& path) {

@@ -68,6 +68,11 @@ ContactSheetLayout contact_sheet_layout(int count, const ContactSheetOptions& op
 void write_contact_sheet(const std::filesystem::path& path, const std::vector<ContactSheetEntry>& entries,
                          const ContactSheetOptions& options);
 
+// The caption a cell `width` pixels wide shows for an entry's name: the whole name if it fits;
+// else its folder kept and the file name elided in the middle ("sub/cmu_14_06_jum…ches.amc"),
+// so clips of two folders stay apart; else the file name alone, elided in the middle.
+std::string contact_sheet_caption(const std::string& name, double width);
+
 // The string attributes of a picture file (PNG text chunks, EXR header attributes), as written
 // through image_metadata.h; nullopt when the file cannot be opened as a picture. Beside the sheet
 // because both read pictures back through OpenImageIO, which stays private to the io stage.

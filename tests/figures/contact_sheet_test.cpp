@@ -143,6 +143,20 @@ TEST(ContactSheet, EachPictureLandsInItsCellAndErrorsAreGreyBoxes) {
   }
 }
 
+TEST(ContactSheet, ALongCaptionKeepsItsFolderAndBothEndsOfItsName) {
+  const std::string name = "sub/cmu_14_06_jumping_jacks_jog_squats_side_twists_stretches.amc";
+  EXPECT_EQ(contact_sheet_caption("sub/walk.bvh", 240), "sub/walk.bvh") << "a name that fits is whole";
+  const std::string shown = contact_sheet_caption(name, 240);
+  EXPECT_EQ(shown.rfind("sub/cmu_14_06", 0), 0u) << shown;
+  EXPECT_NE(shown.find("\u2026"), std::string::npos) << shown;
+  EXPECT_EQ(shown.substr(shown.size() - 4), ".amc") << shown;
+  EXPECT_EQ(contact_sheet_caption("a/b/" + name.substr(4), 240).rfind("\u2026/b/cmu_", 0), 0u)
+      << "deeper folders: the one holding the file";
+  const std::string narrow = contact_sheet_caption(name, 60);
+  EXPECT_EQ(narrow.find("sub/"), std::string::npos) << "too narrow for the folder: the name alone, " << narrow;
+  EXPECT_NE(narrow.find("\u2026"), std::string::npos);
+}
+
 TEST(ContactSheet, SameEntriesGiveTheSameBytes) {
   const fs::path dir = testing::scratch_dir("contact_sheet_bytes");
   solid_png(dir / "a.png", 80, 45, {10, 120, 200});
