@@ -56,6 +56,16 @@ nlohmann::json render_report(const RenderJobResult& r, double seconds) {
                           {"ghosts", r.choice->ghosts},
                           {"overlap", r.choice->overlap},
                           {"why", r.choice->why()}};
+  if (r.views) {
+    j["views"] = nlohmann::json::array();
+    for (const ViewTrial& v : r.views->trials)
+      j["views"].push_back({{"azimuth", v.azimuth},
+                            {"elevation", v.elevation},
+                            {"projection", v.orthographic ? "orthographic" : "perspective"},
+                            {"overlap", v.overlap},
+                            {"in_order", v.in_order}});
+    j["view"] = r.views->chosen;
+  }
   j["clip"] = r.clip.path;
   j["style"] = style_name(r.plan.style);
   j["method"] = r.scene.selection.method;

@@ -6,8 +6,10 @@
 // segments {first, last} where the style has them; overlap (total and [rank_a, rank_b,
 // fraction] pairs). Beyond the contract: the strobe's candidates and their decisions, the
 // expanded layout's energies, auto's and the thumbnail's layout_choice (chosen "strobe" or
-// "expanded", poses, left_out, ghosts, overlap and the sentence `why`), the clip, style, method, spp, the renders' rays and time, and the
-// job's wall time `seconds` (measurements: the one part that differs from run to run).
+// "expanded", poses, left_out, ghosts, overlap and the sentence `why`), the views tried
+// (azimuth, elevation, projection, overlap, in_order) and the index of the one kept, the clip,
+// style, method, spp, the renders' rays and time, and the job's wall time `seconds`
+// (measurements: the one part that differs from run to run).
 #pragma once
 
 #include <nlohmann/json.hpp>

@@ -1,7 +1,9 @@
 #include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "illustrate/cues.h"
+#include "illustrate/best_view.h"
 #include "illustrate/expanded_layout.h"
 #include "illustrate/layout_choice.h"
 #include "illustrate/overlap.h"
@@ -27,12 +29,14 @@ struct Probe {
   std::vector<std::uint64_t> masks;  // the poses' bits only
 };
 
+PictureSettings probe_settings(const StylePlan& plan) {
+  return {kProbeWidth, std::max(8, static_cast<int>(std::lround(static_cast<double>(plan.height) * kProbeWidth / plan.width))),
+          1, false};
+}
+
 Probe probe_pass(const StyleInputs& in, const Clip& clip, const std::vector<KeyPose>& poses, const StrobeLook& look,
                  const StylePlan& plan) {
-  const PictureSettings probe{
-      kProbeWidth,
-      std::max(8, static_cast<int>(std::lround(static_cast<double>(plan.height) * kProbeWidth / plan.width))), 1,
-      false};
+  const PictureSettings probe = probe_settings(plan);
   Probe p;
   StrobeSetup setup;
   setup.props = in.props;
@@ -44,6 +48,29 @@ Probe probe_pass(const StyleInputs& in, const Clip& clip, const std::vector<KeyP
 
 std::vector<PoseDecision> compose(const Probe& p, int candidates, int requested, const CompositionOptions& c) {
   return compose_strobe(p.masks, p.frame.width, p.frame.height, candidates, requested, c);
+}
+
+// Whether time reads left to right: the least-squares slope of the first `poses` silhouettes'
+// centres (x) against their frames is not negative.
+bool in_time_order(const Probe& p, const std::vector<KeyPose>& poses) {
+  std::vector<double> sum(poses.size(), 0.0);
+  std::vector<long> count(poses.size(), 0);
+  for (size_t i = 0; i < p.masks.size(); ++i)
+    for (std::uint64_t bits = p.masks[i]; bits != 0; bits &= bits - 1) {
+      const size_t k = static_cast<size_t>(std::countr_zero(bits));
+      if (k >= poses.size()) continue;
+      sum[k] += static_cast<double>(i % static_cast<size_t>(p.frame.width)) + 0.5;
+      ++count[k];
+    }
+  double f_mean = 0.0, x_mean = 0.0, n = 0.0;
+  for (size_t k = 0; k < poses.size(); ++k)
+    if (count[k] > 0) f_mean += poses[k].frame, x_mean += sum[k] / count[k], n += 1.0;
+  if (n < 2.0) return true;
+  f_mean /= n, x_mean /= n;
+  double slope = 0.0;
+  for (size_t k = 0; k < poses.size(); ++k)
+    if (count[k] > 0) slope += (poses[k].frame - f_mean) * (sum[k] / count[k] - x_mean);
+  return slope >= 0.0;
 }
 
 // How much the first `poses` candidates would hide each other, all drawn where they stand.
@@ -117,11 +144,42 @@ Expansion expand(const Probe& p, const std::vector<KeyPose>& poses, double limit
   return out;
 }
 
+// Every candidate view of `poses`, measured on its silhouettes: posed and built once, each view
+// only traced again (renderer.h keeps the tree between renders of one world).
+BestViewReport try_views(const StyleInputs& in, const Clip& clip, const std::vector<KeyPose>& poses,
+                         const StrobeLook& look, const StylePlan& plan, const std::vector<CameraSpec>& cameras,
+                         RenderStats* stats) {
+  // Half the probe's width: the views are compared with each other, not composed.
+  PictureSettings settings = probe_settings(plan);
+  settings.width = kProbeWidth / 2;
+  settings.height = std::max(8, settings.height / 2);
+  StrobeSetup setup;
+  setup.props = in.props;
+  Probe p;
+  p.scene = build_strobe(clip, poses, in.rig, look, settings, in.materials, std::move(setup));
+  const std::span<const TriangleMesh> posed(p.scene.meshes.data(), poses.size());
+  const std::vector<TriangleMesh> framed(posed.begin(), posed.end());
+  const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
+  Renderer renderer;
+  BestViewReport report;
+  for (const CameraSpec& camera : cameras) {
+    const Camera view = frame_motion(strobe_framing(clip, poses, framed, camera, aspect)).camera;
+    p.frame = renderer.render(p.scene.world, view, p.scene.options);
+    *stats += p.frame.stats;
+    p.masks = pose_masks(p.frame, static_cast<int>(poses.size()));
+    report.trials.push_back({camera.azimuth, camera.elevation, camera.orthographic,
+                             overlap_of(p, static_cast<int>(poses.size())), in_time_order(p, poses)});
+  }
+  report.chosen = choose_view(report.trials);
+  return report;
+}
+
 }  // namespace
 
-OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const StyleRequest& request,
+OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const StyleRequest& asked,
                               const StylePlan& plan) {
   OnePicture out;
+  StyleRequest request = asked;  // its camera may become the best view
   KeyPoseOptions options = request.selection;
   options.selection.poses = plan.poses;
   const bool thumbnail = plan.style == Style::kThumbnail;
@@ -134,6 +192,12 @@ OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const Sty
   out.key_poses = find_key_poses(clip, options);
   std::vector<KeyPose>& candidates = out.key_poses.poses;
   std::vector<KeyPose> shown = candidates;
+  if (plan.best_view && requested >= 2) {
+    const std::vector<KeyPose> shown_asked(candidates.begin(), candidates.begin() + requested);
+    const std::vector<CameraSpec> cameras = view_candidates(request.look.camera);
+    out.views = try_views(in, clip, shown_asked, request.look, plan, cameras, &out.stats);
+    request.look.camera = cameras[static_cast<size_t>(out.views->chosen)];
+  }
   StrobeSetup setup;
   setup.props = in.props;
   int height = plan.height;
@@ -227,6 +291,7 @@ StyleResult render_picture_page(const StyleInputs& in, const Clip& clip, const S
   out.decisions = std::move(one.decisions);
   out.layout = one.layout;
   out.choice = one.choice;
+  out.views = std::move(one.views);
   out.stats = one.stats;
   out.page.width = one.frame.width;
   out.page.height = one.frame.height;

@@ -19,7 +19,7 @@ std::vector<Camera> panel_cameras(const Clip& clip, const std::vector<KeyPose>& 
   if (const std::optional<Camera> fixed = fixed_camera(camera)) return std::vector<Camera>(poses.size(), *fixed);
   FramingRequest request = strobe_framing(clip, poses, meshes, camera, aspect);
   const Framing view = frame_motion(request);
-  const Eigen::Vector3f right = view.motion_axis;
+  const Eigen::Vector3f right = view.camera.right().normalized();  // the motion axis, turned by any azimuth
   // The cue runs on the floor in front of the figures (cues.h): each panel frames its pose's dot
   // there too, so the path is in the picture whatever the panel's shape.
   Eigen::Vector3f towards(-view.camera.forward.x(), 0.0f, -view.camera.forward.z());

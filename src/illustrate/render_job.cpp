@@ -105,6 +105,7 @@ RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspec
   r.decisions = std::move(out.decisions);
   r.layout = out.layout;
   r.choice = out.choice;
+  r.views = std::move(out.views);
   r.segments = std::move(out.segments);
   r.panels = std::move(out.panels);
   r.page = std::move(out.page);

@@ -40,7 +40,8 @@
 //             in front of the figures with its number at the start and the next one's at the
 //             end, and a last panel with the whole path from above, numbered the same way.
 // Direction cues (trajectory, arrow; cues.h) are drawn in every style that asks for them; the
-// segments always draw theirs.
+// segments always draw theirs. Auto, strobe, plain and thumbnail first search the view
+// (best_view.h) when the camera is automatic.
 //
 // Errors: InputError from any reader or stage (bad files, impossible requests).
 #pragma once
@@ -50,6 +51,7 @@
 #include <optional>
 
 #include "aspects/aspects.h"
+#include "illustrate/best_view.h"
 #include "illustrate/composition.h"
 #include "illustrate/layout_choice.h"
 #include "illustrate/strobe.h"
@@ -85,6 +87,7 @@ struct RenderJobResult {
                                                // candidate; otherwise empty
   std::optional<ExpandedLayoutReport> layout;  // expanded, or auto and thumbnail when laid out
   std::optional<LayoutChoice> choice;          // auto and thumbnail: strobe or laid out, and why
+  std::optional<BestViewReport> views;         // the views tried and the one kept (best_view.h)
   std::vector<ClipSegment> segments;           // segments only, one per segment panel
   std::unique_ptr<Rig> rig;
   std::vector<PanelResult> panels;

@@ -70,6 +70,7 @@ FramingRequest strobe_framing(const Clip& clip, const std::vector<KeyPose>& pose
   request.facing = span.facing.cast<float>();
   request.up = c.up.cast<float>();
   request.elevation = static_cast<float>(c.elevation);
+  request.azimuth = static_cast<float>(c.azimuth);
   request.margin = static_cast<float>(c.margin);
   request.aspect = aspect;
   request.projection = c.orthographic ? Camera::Projection::kOrthographic : Camera::Projection::kPerspective;

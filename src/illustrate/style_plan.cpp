@@ -21,6 +21,7 @@ const char* key_of(StyleSetting setting) {
     case StyleSetting::kRows: return "rows (--rows)";
     case StyleSetting::kLayout: return "layout (--layout)";
     case StyleSetting::kMaxSegments: return "max_segments (--segments)";
+    case StyleSetting::kBestView: return "the camera's best_view (--fixed-view)";
   }
   return "?";
 }
@@ -37,6 +38,7 @@ void refuse_unused(const SceneSpec& s) {
   check(s.rows.has_value(), StyleSetting::kRows);
   check(s.layout.has_value(), StyleSetting::kLayout);
   check(s.max_segments.has_value(), StyleSetting::kMaxSegments);
+  check(s.camera.best_view.has_value(), StyleSetting::kBestView);
   if (s.image.alpha && s.background)
     throw InputError("a transparent picture (alpha) has no background colour: leave out \"background\" or alpha");
   if (s.image.alpha && s.floor.colour)
@@ -138,6 +140,7 @@ StylePlan plan_style(const SceneSpec& s) {
   }
   std::tie(p.width, p.height) = picture_size(s, own);
   p.fit_height = (s.style == Style::kExpanded || s.style == Style::kAuto) && s.image.height <= 0;
+  p.best_view = style_uses(s.style, StyleSetting::kBestView) && s.camera.best_view.value_or(true) && !s.camera.eye;
   // A page drawn at another size keeps its proportions: margins, fonts, borders scale with it.
   p.page_scale = std::clamp(
       std::min(static_cast<double>(p.width) / own.first, static_cast<double>(p.height) / own.second), 0.3, 4.0);

@@ -16,8 +16,10 @@
 //   segments   4 a view          4      yes    1600 x 900                     16    opaque_overlap, hide_limit,
 //   max_segments (4)
 // Expanded and auto pictures of no given height are as tall as their laid-out row needs, at most
-// the style's proportions (fit_height). "extra" is the strobe's extra candidates (kept only where they land in free space); "probe" a
-// 320-pixel silhouette pass before the picture. One side of the size given keeps the style's
+// the style's proportions (fit_height). Auto, strobe, plain and thumbnail search the view around
+// an automatic camera unless the scene turns best_view off (best_view). "extra" is the strobe's
+// extra candidates (kept only where they land in free space); "probe" a 320-pixel silhouette
+// pass before the picture. One side of the size given keeps the style's
 // proportions. A page drawn at another size than its own scales its margins, gutters, fonts and
 // borders by page_scale.
 //
@@ -52,6 +54,8 @@ struct StylePlan {
   // expanded and auto with no height asked: when the poses are laid out, the height shrinks to
   // the row they make (down to width / 4), so a wide row still shows large figures.
   bool fit_height = false;
+  // auto, strobe, plain, thumbnail with an automatic camera and best_view on: search the view.
+  bool best_view = false;
   int spp = 16;
   std::vector<int> rows;                                 // rows: poses per row
   std::optional<PageTemplate> layout;                    // strip, rows, panels: the page, scaled to its size

@@ -15,6 +15,7 @@
 #include <optional>
 #include <vector>
 
+#include "illustrate/best_view.h"
 #include "illustrate/layout_choice.h"
 #include "illustrate/render_job.h"
 #include "illustrate/style_plan.h"
@@ -68,6 +69,7 @@ struct StyleResult {
   std::vector<PoseDecision> decisions;         // strobe and thumbnail only
   std::optional<ExpandedLayoutReport> layout;  // expanded (or auto or thumbnail laid out) only
   std::optional<LayoutChoice> choice;          // auto and thumbnail only
+  std::optional<BestViewReport> views;         // where the plan searched the view
   std::vector<ClipSegment> segments;           // segments only
   std::vector<PanelResult> panels;
   Page page;
@@ -79,6 +81,7 @@ struct OnePicture {
   std::vector<PoseDecision> decisions;
   std::optional<ExpandedLayoutReport> layout;
   std::optional<LayoutChoice> choice;
+  std::optional<BestViewReport> views;
   PanelResult panel;  // rect = the whole picture
   Frame frame;
   RenderStats stats;  // the picture's and its probe's

@@ -29,6 +29,8 @@ void check_request(const FramingRequest& r) {
   if (!(r.aspect > 0.0f && std::isfinite(r.aspect))) throw InputError("framing: the aspect must be positive");
   if (!(r.margin >= 0.0f && 2.0f * r.margin < std::min(1.0f, r.aspect)))
     throw InputError("framing: the margin must be in [0, min(1, aspect) / 2), got " + std::to_string(r.margin));
+  if (!(r.azimuth > -90.0f && r.azimuth < 90.0f))
+    throw InputError("framing: the azimuth must be between -90 and 90 degrees, got " + std::to_string(r.azimuth));
   if (!(r.elevation > -90.0f && r.elevation < 90.0f))
     throw InputError("framing: the elevation must be between -90 and 90 degrees, got " + std::to_string(r.elevation));
   if (!(r.min_travel >= 0.0f && std::isfinite(r.min_travel))) throw InputError("framing: min_travel must be >= 0");
@@ -104,7 +106,11 @@ Framing frame_motion(const FramingRequest& r) {
   }
   const MotionAxis motion =
       motion_axis(r.trajectory, up, r.facing.cast<double>(), r.min_travel * (height_hi - height_lo));
-  const Vec3 axis = motion.axis;
+  // The image's right: the motion axis turned about up by the azimuth. The level view direction
+  // is up x right, so a positive azimuth turns it towards -axis: the camera comes round ahead of
+  // the motion and sees the figures a little from the front.
+  const double turn = radians(r.azimuth);
+  const Vec3 axis = (std::cos(turn) * motion.axis + std::sin(turn) * up.cross(motion.axis)).normalized();
   Framing result;
   result.travel = static_cast<float>(motion.travel);
   result.used_facing = motion.used_facing;
@@ -162,7 +168,7 @@ Framing frame_motion(const FramingRequest& r) {
       throw InputError("framing: the points span no area in the view");
   }
   c.eye = (eye_cam.x() * axis + eye_cam.y() * cam_up + eye_cam.z() * forward).cast<float>();
-  result.motion_axis = axis.cast<float>();
+  result.motion_axis = motion.axis.cast<float>();
   return result;
 }
 

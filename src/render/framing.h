@@ -13,8 +13,12 @@
 //      such a clip from the front.
 //   2. Left to right: the axis points the way the trajectory goes in time (the sign of the
 //      least-squares slope of position along the axis against time), so the start is on the
-//      left and the end on the right of the picture; the image's right() is the axis.
-//   3. View: horizontal and perpendicular to the axis, tilted down by `elevation` degrees.
+//      left and the end on the right of the picture; the image's right() is the axis (at
+//      azimuth 0).
+//   3. View: horizontal and perpendicular to the axis, turned about up by `azimuth` degrees
+//      (positive: the camera moves round towards the way the motion goes, so it sees the poses
+//      a little from ahead; the image's right() is the axis turned the same way), and tilted down
+//      by `elevation` degrees.
 //   4. Fit: every point lands inside the image with a free border of margin x image height on
 //      every side (the same number of pixels horizontally and vertically); the tighter of the
 //      two directions touches that border, the other is centred.
@@ -27,7 +31,7 @@
 //      nearest), since nothing behind its image plane is seen.
 //
 // Errors (InputError): no points or no trajectory, a non-finite value, margin outside
-// [0, min(1, aspect) / 2), elevation outside (-90, 90), aspect <= 0, a field of view outside
+// [0, min(1, aspect) / 2), elevation or azimuth outside (-90, 90), aspect <= 0, a field of view outside
 // (0, 180), an up axis of zero length, a facing direction needed but parallel to up or zero, or
 // points that span no area in the view (all in one place).
 //
@@ -50,6 +54,7 @@ struct FramingRequest {
   Eigen::Vector3f facing{0.0f, 0.0f, 1.0f};  // the motion axis when the clip barely travels
   float min_travel = 0.25f;                  // fraction of the points' extent along up
   float elevation = 12.0f;                   // degrees the view looks down
+  float azimuth = 0.0f;                      // degrees the view turns about up, |azimuth| < 90
   float margin = 0.05f;                      // free border, fraction of the image height
   float aspect = 16.0f / 9.0f;               // image width / height
   Camera::Projection projection = Camera::Projection::kPerspective;
@@ -58,7 +63,7 @@ struct FramingRequest {
 
 struct Framing {
   Camera camera;
-  Eigen::Vector3f motion_axis;  // unit, horizontal, = camera.right()
+  Eigen::Vector3f motion_axis;  // unit, horizontal: the motion axis (camera.right() at azimuth 0)
   float travel = 0.0f;          // extent of the trajectory along the principal floor axis
   bool used_facing = false;     // the clip barely travelled: the axis is `facing`
 };

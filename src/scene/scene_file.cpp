@@ -72,6 +72,8 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
   s.camera.orthographic = cam.choice("projection", "perspective", {"perspective", "orthographic"}) == "orthographic";
   s.camera.fov = cam.number("fov", s.camera.fov, 1.0, 170.0);
   s.camera.elevation = cam.number("elevation", s.camera.elevation, -89.0, 89.0);
+  s.camera.azimuth = cam.number("azimuth", s.camera.azimuth, -80.0, 80.0);
+  if (cam.has("best_view")) s.camera.best_view = cam.boolean("best_view", true);
   s.camera.margin = cam.number("margin", s.camera.margin, 0.0, 0.45);
   s.camera.eye = cam.vector3("eye");
   s.camera.target = cam.vector3("target");
@@ -88,7 +90,7 @@ SceneSpec parse_scene(const std::string& file, const std::string& text) {
     cam.fail("view_height", "the height (world units) the image spans, for a fixed orthographic camera");
   // Settings the camera the scene asks for would not use.
   if (s.camera.orthographic && cam.has("fov")) cam.fail("fov", "no field of view for an orthographic camera");
-  for (const char* key : {"elevation", "margin"})
+  for (const char* key : {"elevation", "margin", "azimuth", "best_view"})
     if (s.camera.eye && cam.has(key))
       cam.fail(key, "no \"" + std::string(key) +
                         "\" with a fixed camera (\"eye\" and \"target\"); it is for the automatic one");

@@ -18,6 +18,11 @@
 //                "elevation": 12,                          degrees above the horizon (automatic
 //                "margin": 0.06,                           camera only); fraction of the image
 //                                                          on every side (automatic camera only)
+//                "azimuth": 0,                             degrees the automatic view turns about
+//                                                          up (+: round ahead of the motion)
+//                "best_view": true,                        try views around the automatic one and
+//                                                          keep the least overlap (best_view.h;
+//                                                          automatic camera only)
 //                "eye": null, "target": null, "up": [0, 1, 0],   eye and target: a fixed camera
 //                "view_height": null},                     world units the image spans (a fixed
 //                                                          orthographic camera needs it; nothing
@@ -92,6 +97,8 @@ struct CameraSpec {
   bool orthographic = false;
   double fov = 28.0;        // degrees
   double elevation = 12.0;  // degrees
+  double azimuth = 0.0;     // degrees about up from the automatic view (framing.h)
+  std::optional<bool> best_view;  // unset: on; the styles that search views around it (best_view.h)
   double margin = 0.06;
   std::optional<Eigen::Vector3d> eye, target;  // both or neither
   Eigen::Vector3d up = Eigen::Vector3d::UnitY();

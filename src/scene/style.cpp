@@ -53,6 +53,8 @@ bool style_uses(Style style, StyleSetting setting) {
     case StyleSetting::kRows: return style == Style::kRows;
     case StyleSetting::kLayout: return style == Style::kPanels;
     case StyleSetting::kMaxSegments: return style == Style::kSegments;
+    case StyleSetting::kBestView:
+      return style == Style::kAuto || style == Style::kStrobe || style == Style::kPlain || style == Style::kThumbnail;
   }
   return false;
 }

@@ -30,6 +30,7 @@ enum class StyleSetting {
   kRows,         // rows
   kLayout,       // panels
   kMaxSegments,  // segments
+  kBestView,     // auto, strobe, plain, thumbnail: the view searched (camera best_view, --fixed-view)
 };
 
 bool style_uses(Style style, StyleSetting setting);

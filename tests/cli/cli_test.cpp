@@ -260,10 +260,10 @@ const std::string kSmall = " --width 96 --height 48 --spp 2 --poses 3";
 
 TEST(Cli, RenderWritesThePictureAndTheReportShape) {
   const fs::path dir = testing::scratch_dir("cli_render");
-  const Result r = run("render " + kWalk + kSmall + " --style plain -o " + (dir / "walk.png").string() + " --report " +
-                       (dir / "walk.json").string() + " --obj " + (dir / "walk.obj").string());
+  const Result r = run("render " + kWalk + kSmall + " --style plain --fixed-view -o " + (dir / "walk.png").string() +
+                       " --report " + (dir / "walk.json").string() + " --obj " + (dir / "walk.obj").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(lines(r.out), 1);
+  EXPECT_EQ(lines(r.out), 1) << "the summary; the view is fixed, so no line says it changed";
   auto in = OIIO::ImageInput::open((dir / "walk.png").string());
   ASSERT_TRUE(in);
   EXPECT_EQ(in->spec().width, 96);

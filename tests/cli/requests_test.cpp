@@ -76,8 +76,8 @@ struct Flag {
   std::function<void(const Rendered& base, const Rendered& with, const std::string& style)> honoured;
 };
 
-const std::vector<std::string> kStyles = {"strobe", "plain", "expanded", "thumbnail",
-                                          "strip",  "rows",  "panels",   "segments"};
+const std::vector<std::string> kStyles = {"auto",  "strobe", "plain",  "expanded", "thumbnail",
+                                          "strip", "rows",   "panels", "segments"};
 
 Verdict always(const std::string&) { return Verdict::kHonoured; }
 
@@ -90,7 +90,8 @@ std::vector<Flag> flags() {
       {"poses", "--poses 2", fixed_count,
        [](const Rendered&, const Rendered& with, const std::string& style) {
          const nlohmann::json j = report_of(with);
-         if (style == "strobe") EXPECT_EQ(j["candidates"].size(), 2u + 4u) << "2 asked for, 4 extra candidates";
+         if (style == "strobe" || style == "auto")
+           EXPECT_EQ(j["candidates"].size(), 2u + 4u) << "2 asked for, 4 extra candidates";
          else if (style == "thumbnail") EXPECT_LE(j["poses"].size(), 2u);
          else if (style != "segments") EXPECT_EQ(j["poses"].size(), 2u);
        }},
@@ -145,6 +146,16 @@ std::vector<Flag> flags() {
          EXPECT_FALSE(rank_one_at(report_of(plain), 121)) << "picked without asking";
          EXPECT_TRUE(rank_one_at(report_of(with), 121)) << with.report;
        }},
+      // The walk is best seen from the side, so the picture may not change: the report shows it.
+      {"fixed-view", "--fixed-view",
+       [](const std::string& s) {
+         return s == "auto" || s == "strobe" || s == "plain" || s == "thumbnail" ? Verdict::kHonoured
+                                                                                : Verdict::kRefused;
+       },
+       [](const Rendered& plain, const Rendered& with, const std::string&) {
+         EXPECT_EQ(report_of(plain)["views"].size(), 12u) << "views tried without the flag";
+         EXPECT_TRUE(report_of(with)["views"].is_null()) << "none with it";
+       }},
       {"obj", "--obj", always,
        [](const Rendered&, const Rendered& with, const std::string&) {
          EXPECT_NE(with.obj.find("\nv "), std::string::npos) << "a mesh written";
@@ -171,7 +182,7 @@ void walk_style(const std::string& style) {
         break;
       case Verdict::kHonoured:
         ASSERT_EQ(with.exit_code, 0) << with.err;
-        if (f.name != "obj" && f.name != "poses_as_fixed")
+        if (f.name != "obj" && f.name != "poses_as_fixed" && f.name != "fixed-view")
           EXPECT_TRUE(with.png != plain.png) << "the picture did not change: the request was dropped";
         f.honoured(plain, with, style);
         break;
@@ -179,6 +190,7 @@ void walk_style(const std::string& style) {
   }
 }
 
+TEST(Requests, Auto) { walk_style("auto"); }
 TEST(Requests, Strobe) { walk_style("strobe"); }
 TEST(Requests, Plain) { walk_style("plain"); }
 TEST(Requests, Expanded) { walk_style("expanded"); }
@@ -192,7 +204,8 @@ TEST(Requests, Segments) { walk_style("segments"); }
 // a frame outside the clip, more priors than the style shows poses, a method without priors.
 TEST(Requests, PriorsThatCannotBeMetAreRefused) {
   const std::map<std::string, std::string> too_many = {
-      {"strobe", "--poses 2 --prior 61,121,181"},   {"plain", "--poses 2 --prior 61,121,181"},
+      {"auto", "--poses 2 --prior 61,121,181"},     {"strobe", "--poses 2 --prior 61,121,181"},
+      {"plain", "--poses 2 --prior 61,121,181"},
       {"expanded", "--poses 2 --prior 61,121,181"}, {"thumbnail", "--poses 1 --prior 61,121"},
       {"strip", "--poses 2 --prior 61,121,181"},    {"rows", "--rows 1 2 --prior 61,121,181"},
       {"panels", "--prior 61,121,181,241,301"},   // grid-2x2: 4 panels

@@ -113,6 +113,11 @@ TEST(StylePlan, WhatAStyleWouldNotHonourIsRefused) {
   s = of(Style::kStrip);
   s.rows = std::vector<int>{1, 2};
   EXPECT_EQ(refusal(s), "the strip style does not use rows (--rows); it is for rows");
+  s = of(Style::kStrip);
+  s.camera.best_view = false;
+  EXPECT_EQ(refusal(s),
+            "the strip style does not use the camera's best_view (--fixed-view); it is for auto, strobe, plain or "
+            "thumbnail");
   s = of(Style::kExpanded);
   s.max_segments = 2;
   EXPECT_EQ(refusal(s), "the expanded style does not use max_segments (--segments); it is for segments");

@@ -100,6 +100,25 @@ TEST(Framing, LooksPerpendicularToAStraightPathAndReadsLeftToRight) {
     }
 }
 
+TEST(Framing, AnAzimuthTurnsTheViewRoundAheadOfTheMotionStillReadingLeftToRight) {
+  const Eigen::Vector3f axis(1.0f, 0.0f, 0.0f);
+  FramingRequest r = walk(axis, 4.0f, Camera::Projection::kPerspective);
+  r.azimuth = 30.0f;
+  const Framing f = frame_motion(r);
+  EXPECT_LT((f.motion_axis - axis).norm(), 1e-4f) << "the motion's axis, not the turned right";
+  EXPECT_NEAR(f.camera.right().dot(axis), std::cos(30.0f * 3.14159265f / 180.0f), 1e-4f);
+  Eigen::Vector3f level = f.camera.forward;
+  level.y() = 0.0f;
+  EXPECT_NEAR(level.normalized().dot(axis), -0.5f, 1e-4f) << "looking back towards the start: seen from ahead";
+  EXPECT_LT(project(f.camera, r.trajectory.front(), kW, kH).pixel.x(),
+            project(f.camera, r.trajectory.back(), kW, kH).pixel.x());
+  const Extent e = extent(f, r);
+  EXPECT_GE(e.x0, -0.5f);
+  EXPECT_LE(e.x1, kW + 0.5f) << "still framed";
+  r.azimuth = 90.0f;
+  EXPECT_THROW(frame_motion(r), InputError);
+}
+
 TEST(Framing, AClipThatBarelyTravelsUsesTheFacingDirection) {
   FramingRequest r = walk(Eigen::Vector3f::UnitX(), 0.1f, Camera::Projection::kPerspective);  // 0.1 < 0.25 x 1.8
   r.facing = {0.0f, 0.3f, -2.0f};  // the vertical part is ignored
