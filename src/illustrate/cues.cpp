@@ -206,7 +206,19 @@ std::vector<PageMark> overview_marks(const std::vector<Eigen::Vector3f>& path,
       m.clip = rect;
       marks.push_back(m);
     }
-    labels.push_back(marker(at(path[begin]), radius, colour, std::to_string(s + 1), rect));
+    // A path that comes back to where a part began would put two numbers on one spot: the later
+    // one steps aside (up the page, then down) until it is clear of those before it.
+    Eigen::Vector2d place = at(path[begin]);
+    const auto clear = [&](const Eigen::Vector2d& q) {
+      return std::all_of(labels.begin(), labels.end(),
+                         [&](const PageMark& l) { return (l.points.front() - q).norm() >= 2.2 * radius; });
+    };
+    for (int step = 1; step <= 6 && !clear(place); ++step) {
+      const Eigen::Vector2d up = at(path[begin]) - Eigen::Vector2d(0.0, 2.2 * radius * ((step + 1) / 2));
+      const Eigen::Vector2d down = at(path[begin]) + Eigen::Vector2d(0.0, 2.2 * radius * ((step + 1) / 2));
+      place = step % 2 == 1 ? up : down;
+    }
+    labels.push_back(marker(place, radius, colour, std::to_string(s + 1), rect));
   }
   marks.insert(marks.end(), labels.begin(), labels.end());  // numbers over every line
   return marks;

@@ -15,7 +15,8 @@
 //   arrow       an arrowhead at the path's end (alone: the path is a straight arrow from the
 //               first shown pose to the last)
 // Overview (overview_marks): the whole clip's path seen from above, fitted into a rect, each
-// segment in its colour with its number at its start and an arrowhead at the clip's end — the
+// segment in its colour with its number at its start (stepped aside, up or down the page, where
+// an earlier number already sits) and an arrowhead at the clip's end — the
 // map that relates a segmented clip's views. The segments' panels carry the same numbers. The map
 // is turned (a rotation about up, never a mirror) so that the path's principal axis is horizontal
 // and the first segment heads right, as the first view's poses do: the map reads the way the

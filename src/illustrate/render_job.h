@@ -38,7 +38,8 @@
 //   segments  Figure 8: the clip cut at turns and stops of its path (segmentation.h), each
 //             part's own K key poses as a strobe in its own panel and view, the part's path drawn
 //             in front of the figures with its number at the start and the next one's at the
-//             end, and a last panel with the whole path from above, numbered the same way.
+//             end, and a last panel with the whole path from above, numbered the same way (a
+//             clip that is one part is its view alone: no map, no numbers).
 // Direction cues (trajectory, arrow; cues.h) are drawn in every style that asks for them; the
 // segments always draw theirs. Auto, strobe, plain and thumbnail first search the view
 // (best_view.h) when the camera is automatic.

@@ -22,10 +22,12 @@ std::string seconds(double t) {
   return s;
 }
 
-// The panels: one per segment and the map, in a grid as near square as three columns allow.
+// The panels: one per segment and, for two or more, the map, in a grid of landscape panels (two
+// columns up to four panels, then three). A clip that does not wind is one view alone: a map of
+// one part relates nothing.
 PageTemplate segments_layout(int segments) {
-  const int panels = segments + 1;
-  const int columns = panels <= 3 ? panels : (panels + 1) / 2;
+  const int panels = segments > 1 ? segments + 1 : 1;
+  const int columns = panels <= 2 ? panels : panels <= 4 ? 2 : 3;
   const int rows = (panels + columns - 1) / columns;
   PageTemplate layout = grid_template(rows, columns);
   layout.panels.resize(static_cast<size_t>(panels));
@@ -57,10 +59,11 @@ StyleResult render_segments(const StyleInputs& in, const Clip& clip, const Style
   const double dt = clip.motion.frame_time;
   for (int s = 0; s < count; ++s) {
     const ClipSegment& seg = out.segments[static_cast<size_t>(s)];
-    layout.panels[static_cast<size_t>(s)].caption =
-        std::to_string(s + 1) + ": " + seconds(seg.first * dt) + "\u2013" + seconds((seg.last + 1) * dt) + " s";
+    layout.panels[static_cast<size_t>(s)].caption = (count > 1 ? std::to_string(s + 1) + ": " : std::string()) +
+                                                     seconds(seg.first * dt) + "\u2013" + seconds((seg.last + 1) * dt) +
+                                                     " s";
   }
-  layout.panels.back().caption = "the path from above";
+  if (count > 1) layout.panels.back().caption = "the path from above";
   const PagePlacement placement = place_page(layout, plan.width, plan.height);
   out.page.width = plan.width;
   out.page.height = plan.height;
@@ -114,7 +117,7 @@ StyleResult render_segments(const StyleInputs& in, const Clip& clip, const Style
     const std::vector<Eigen::Vector3f> path(full.begin() + first, full.begin() + last + 1);
     PathStyle style;
     style.colour = segment_colour(s);
-    style.start_label = std::to_string(s + 1);
+    if (count > 1) style.start_label = std::to_string(s + 1);
     if (s + 1 < count) {
       style.end_label = std::to_string(s + 2);
       style.end_colour = segment_colour(s + 1);
@@ -130,6 +133,7 @@ StyleResult render_segments(const StyleInputs& in, const Clip& clip, const Style
     add_caption(place, {}, layout.caption, &out.page);
     out.panels.push_back(std::move(one.panel));
   }
+  if (count < 2) return out;
 
   const PanelPlace& map = placement.panels.back();
   const PageRect rect{map.image.x, map.image.y, map.image.width, map.image.height};

@@ -206,5 +206,18 @@ TEST(Styles, SegmentsGiveAWindingWalkOneViewAPartAndAMap) {
   for (size_t s = 1; s <= r.segments.size(); ++s) EXPECT_GE(labels.count(std::to_string(s)), 2u) << s;
 }
 
+TEST(Styles, AWalkThatDoesNotWindIsOneViewWithoutAMap) {
+  SceneSpec scene = hop_scene("segments", 320, 180);
+  scene.clip = testing::test_mocap("cmu_02_01_walk.bvh");
+  const RenderJobResult r = run_render_job(scene, {});
+  ASSERT_EQ(r.segments.size(), 1u);
+  EXPECT_EQ(r.page.panels.size(), 1u) << "no map of one part";
+  for (const PageText& t : r.page.texts) {
+    EXPECT_EQ(t.text.find("from above"), std::string::npos);
+    EXPECT_EQ(t.text.find("1: "), std::string::npos) << "no number for the only view: " << t.text;
+  }
+  for (const PageMark& m : r.page.marks) EXPECT_TRUE(m.label.empty()) << m.label;
+}
+
 }  // namespace
 }  // namespace synopsis
