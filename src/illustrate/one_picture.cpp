@@ -2,8 +2,8 @@
 #include <bit>
 #include <cmath>
 
-#include "illustrate/cues.h"
 #include "illustrate/best_view.h"
+#include "illustrate/cues.h"
 #include "illustrate/expanded_layout.h"
 #include "illustrate/layout_choice.h"
 #include "illustrate/overlap.h"
@@ -18,6 +18,10 @@ namespace {
 // The silhouettes of every candidate from one cheap pass. The pass has a fixed width, so what is
 // decided from it does not depend on the size of the final picture.
 constexpr int kProbeWidth = 320;
+
+// Laid-out poses keep this many probe pixels (1 % of its width) free between them: touching
+// figures read as one crowd.
+constexpr int kLayoutGap = 3;
 
 // A picture fitted to its laid-out poses (StylePlan::fit_height) is this much wider, relative to
 // its height, than their box, for the framing's margins to fall on the sides.
@@ -87,8 +91,10 @@ struct Expansion {
 };
 
 // Where the expanded layout moves each pose, and the annealer's energies: annealed on the
-// ellipses, then tightened on the silhouettes (`limit`: their overlap allowed).
-Expansion expand(const Probe& p, const std::vector<KeyPose>& poses, double limit, ExpandedLayoutReport* report) {
+// ellipses, then tightened on the silhouettes (`limit`: their overlap allowed; `gap`: pixels
+// kept free between them).
+Expansion expand(const Probe& p, const std::vector<KeyPose>& poses, double limit, int gap,
+                 ExpandedLayoutReport* report) {
   std::vector<size_t> by_time(poses.size());
   for (size_t i = 0; i < by_time.size(); ++i) by_time[i] = i;
   std::stable_sort(by_time.begin(), by_time.end(), [&](size_t a, size_t b) { return poses[a].frame < poses[b].frame; });
@@ -129,7 +135,7 @@ Expansion expand(const Probe& p, const std::vector<KeyPose>& poses, double limit
     instances.push_back(static_cast<int>(placed[k]));
     x[k] = layout.offsets[k].x();
   }
-  x = tighten_layout(p.masks, p.frame.width, p.frame.height, instances, x, limit);
+  x = tighten_layout(p.masks, p.frame.width, p.frame.height, instances, x, limit, gap);
   out.aspect = box_aspect();
   const Camera& camera = p.scene.camera;
   const Eigen::Vector3f right = camera.right().normalized();
@@ -227,8 +233,8 @@ OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const Sty
     ExpandedLayoutReport layout;
     const Probe p = probe_pass(in, clip, candidates, request.look, plan);
     out.stats += p.frame.stats;
-    // Touching, not overlapping: the layout exists so that every pose reads on its own.
-    Expansion e = expand(p, candidates, 0.0, &layout);
+    // Apart, not overlapping: the layout exists so that every pose reads on its own.
+    Expansion e = expand(p, candidates, 0.0, kLayoutGap, &layout);
     setup.shifts = std::move(e.shifts);
     if (plan.fit_height) {  // a wide row of poses gets a wide picture, not small figures
       height = std::clamp(static_cast<int>(std::lround(plan.width / (e.aspect * kFitMargin))), plan.width / 4,
@@ -241,10 +247,14 @@ OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const Sty
       setup.opaque[0] = true;
     }
   }
-  if (request.cues() && setup.shifts.empty()) {  // the cue's path is framed too
+  if (request.cues()) {  // the cue's path is framed too: the clip's, or through the moved poses
     int first = shown.front().frame, last = first;
     for (const KeyPose& p : shown) first = std::min(first, p.frame), last = std::max(last, p.frame);
-    setup.track = floor_path(clip, first, last, 0.0f);
+    const std::vector<Eigen::Vector3f> path = floor_path(clip, first, last, 0.0f);
+    if (setup.shifts.empty()) setup.track = path;
+    else
+      for (size_t i = 0; i < shown.size(); ++i)
+        setup.track.push_back(path[static_cast<size_t>(shown[i].frame - first)] + setup.shifts[i]);
   }
   const PictureSettings settings{plan.width, height, plan.spp, request.outline};
   RenderedStrobe picture =

@@ -36,8 +36,9 @@
 //   panels    a comic page from a layout template (scene/layout_file.h): as many poses as the
 //             template has panels, in time order, captions and title from the template.
 //   segments  Figure 8: the clip cut at turns and stops of its path (segmentation.h), each
-//             part's own K key poses as a strobe in its own panel and view, the part's path drawn
-//             in front of the figures with its number at the start and the next one's at the
+//             part's own K key poses as auto draws them (a strobe, or laid out) in its own panel
+//             and view, the part's path drawn in front of the figures (through where they
+//             stand when laid out) with its number at the start and the next one's at the
 //             end, and a last panel with the whole path from above, numbered the same way (a
 //             clip that is one part is its view alone: no map, no numbers).
 // Direction cues (trajectory, arrow; cues.h) are drawn in every style that asks for them; the

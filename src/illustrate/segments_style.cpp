@@ -87,19 +87,19 @@ StyleResult render_segments(const StyleInputs& in, const Clip& clip, const Style
     view.selection.prior_frames.clear();
     for (int f : request.selection.prior_frames)
       if (f >= seg.first && f <= seg.last) view.selection.prior_frames.push_back(f - seg.first);
-    StylePlan strobe = plan;
-    strobe.style = Style::kStrobe;
-    strobe.poses = std::min(plan.poses, part.motion.frame_count);
-    if (view.selection.prior_frames.size() > static_cast<size_t>(strobe.poses)) {
+    StylePlan view_plan = plan;  // each view as auto draws it: a strobe, or laid out where the part stays put
+    view_plan.style = Style::kAuto;
+    view_plan.poses = std::min(plan.poses, part.motion.frame_count);
+    if (view.selection.prior_frames.size() > static_cast<size_t>(view_plan.poses)) {
       throw InputError("segments: part " + std::to_string(s + 1) + " (frames " + std::to_string(seg.first) + ".." +
                        std::to_string(seg.last) + ") has " +
                        counted(static_cast<long>(view.selection.prior_frames.size()), "prior frame") +
-                       " (--prior) but shows " + counted(strobe.poses, "pose") + ": give at most " +
-                       counted(strobe.poses, "prior frame") + " a part, or more poses (--poses)");
+                       " (--prior) but shows " + counted(view_plan.poses, "pose") + ": give at most " +
+                       counted(view_plan.poses, "prior frame") + " a part, or more poses (--poses)");
     }
-    strobe.width = rect.width;
-    strobe.height = rect.height;
-    OnePicture one = render_one_picture(in, part, view, strobe);
+    view_plan.width = rect.width;
+    view_plan.height = rect.height;
+    OnePicture one = render_one_picture(in, part, view, view_plan);
     out.stats += one.stats;
     one.panel.rect = rect;
 
@@ -114,7 +114,7 @@ StyleResult render_segments(const StyleInputs& in, const Clip& clip, const Style
     // the last (the map has the rest).
     int first = part.motion.frame_count, last = 0;
     for (const KeyPose& p : shown.poses) first = std::min(first, p.frame), last = std::max(last, p.frame);
-    const std::vector<Eigen::Vector3f> path(full.begin() + first, full.begin() + last + 1);
+    std::vector<Eigen::Vector3f> path(full.begin() + first, full.begin() + last + 1);
     PathStyle style;
     style.colour = segment_colour(s);
     if (count > 1) style.start_label = std::to_string(s + 1);
@@ -122,7 +122,14 @@ StyleResult render_segments(const StyleInputs& in, const Clip& clip, const Style
       style.end_label = std::to_string(s + 2);
       style.end_colour = segment_colour(s + 1);
     }
-    for (const KeyPose& p : shown.poses) style.dots.push_back(full[static_cast<size_t>(p.frame)]);
+    std::vector<size_t> by_time(shown.poses.size());
+    for (size_t i = 0; i < by_time.size(); ++i) by_time[i] = i;
+    std::stable_sort(by_time.begin(), by_time.end(),
+                     [&](size_t a, size_t b) { return shown.poses[a].frame < shown.poses[b].frame; });
+    for (const size_t i : by_time)
+      style.dots.push_back(full[static_cast<size_t>(shown.poses[i].frame)] +
+                           (shown.shifts.empty() ? Eigen::Vector3f::Zero() : shown.shifts[i]));
+    if (!shown.shifts.empty()) path = style.dots;  // laid out: the path runs through where they stand
     const std::vector<PageMark> cues = path_marks(
         path, track_lead(shown.camera, std::span<const TriangleMesh>(shown.meshes.data(), shown.poses.size())),
         shown.camera, rect, style);

@@ -32,10 +32,10 @@ class Canvas {
 
 std::vector<double> tighten_layout(std::span<const std::uint64_t> masks, int width, int height,
                                    std::span<const int> instances_in_time_order, std::span<const double> offsets,
-                                   double limit) {
+                                   double limit, int gap) {
   SYNOPSIS_CHECK(width > 0 && height > 0 && masks.size() == static_cast<size_t>(width) * static_cast<size_t>(height));
   SYNOPSIS_CHECK(offsets.size() == instances_in_time_order.size());
-  SYNOPSIS_CHECK(limit >= 0.0 && limit <= 1.0);
+  SYNOPSIS_CHECK(limit >= 0.0 && limit <= 1.0 && gap >= 0);
   const size_t n = instances_in_time_order.size();
   std::vector<std::vector<Pixel>> pixels(n);
   std::vector<double> centre(n, 0.0);
@@ -93,7 +93,7 @@ std::vector<double> tighten_layout(std::span<const std::uint64_t> masks, int wid
     if (pixels[k].empty()) {
       dx = annealed;
     } else if (fits(k, dx)) {
-      while (centre[k] + (dx - 1) > previous_centre && fits(k, dx - 1)) --dx;
+      while (centre[k] + (dx - 1) > previous_centre && fits(k, dx - 1 - gap)) --dx;
     } else {
       while (dx < annealed && !fits(k, dx)) ++dx;
     }

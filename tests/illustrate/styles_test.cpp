@@ -206,6 +206,17 @@ TEST(Styles, SegmentsGiveAWindingWalkOneViewAPartAndAMap) {
   for (size_t s = 1; s <= r.segments.size(); ++s) EXPECT_GE(labels.count(std::to_string(s)), 2u) << s;
 }
 
+TEST(Styles, ASegmentThatStaysInPlaceLaysItsPosesOutAsAutoDoes) {
+  SceneSpec scene = hop_scene("segments", 320, 180);
+  scene.clip = testing::source_path("scenes/clips/cmu_49_03_jump_up_down_hop_one_foot.bvh");
+  const RenderJobResult r = run_render_job(scene, {});
+  ASSERT_FALSE(r.panels.empty());
+  const PanelResult& view = r.panels.front();
+  EXPECT_EQ(view.report.poses.size(), 4u) << "all four poses of the part, not the one a strobe keeps";
+  EXPECT_FALSE(view.scene.shifts.empty()) << "moved apart";
+  EXPECT_LT(view.report.total_overlap, 0.05);
+}
+
 TEST(Styles, AWalkThatDoesNotWindIsOneViewWithoutAMap) {
   SceneSpec scene = hop_scene("segments", 320, 180);
   scene.clip = testing::test_mocap("cmu_02_01_walk.bvh");

@@ -27,6 +27,15 @@ TEST(TightenLayout, APoseFarBehindSlidesUntilItTouches) {
   EXPECT_DOUBLE_EQ(x[1], -6.0) << "columns 4..7: touching, sharing no pixel";
 }
 
+TEST(TightenLayout, AGapKeepsThatManyPixelsFree) {
+  Canvas c;
+  c.fill(0, 0, 4);
+  c.fill(1, 10, 14);
+  const std::vector<double> x =
+      tighten_layout(c.masks, kW, kH, std::vector<int>{0, 1}, std::vector<double>{0, 0}, 0.0, 3);
+  EXPECT_DOUBLE_EQ(x[1], -3.0) << "columns 7..10: columns 4..6 stay free";
+}
+
 TEST(TightenLayout, TheLimitLetsPosesShareThatMuchOfTheirSilhouettes) {
   Canvas c;
   c.fill(0, 0, 4);
