@@ -43,8 +43,11 @@ case "$mode" in
   sanitize)
     clang_tree build-sanitize -DSYNOPSIS_SANITIZE=ON -DSYNOPSIS_FUZZ=ON
     # The flag-by-style walk (Requests.*) runs the binary ~140 times; it checks the front's
-    # contract, which the Release run covers, and would double this run's time.
-    ctest --test-dir build-sanitize --output-on-failure -j "$jobs" -E '^Requests\.'
+    # contract, which the Release run covers, and would double this run's time. The signal tests
+    # (Interrupt.*) time a process being killed, and the restart study (RankingStability.Restarts*)
+    # repeats one solve many times: the Release run covers both, and under ASan they took 170 s.
+    ctest --test-dir build-sanitize --output-on-failure -j "$jobs" \
+          -E '^(Requests\.|Interrupt\.|RankingStability\.RestartsThatReach)'
     ;;
   fuzz)
     clang_tree build-sanitize -DSYNOPSIS_SANITIZE=ON -DSYNOPSIS_FUZZ=ON
