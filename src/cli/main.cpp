@@ -30,8 +30,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     if (const std::optional<std::string> unknown = synopsis::cli::unknown_option_message(app, argc, argv))
       std::cerr << *unknown << "\n";
-    else
-      std::cerr << "synopsis: " << e.what() << " (see synopsis --help)\n";
+    else std::cerr << "synopsis: " << e.what() << " (see synopsis --help)\n";
     return 2;
   } catch (const synopsis::cli::ExitStatus& e) {
     return e.code;

@@ -38,8 +38,7 @@ struct RenderCommand {
   std::optional<int> poses, width, height, spp, seed, segments;
   std::vector<int> rows, priors;
   int threads = 0;
-  bool no_outline = false, alpha = false, trajectory = false, arrow = false, native_kernels = false,
-       fixed_view = false;
+  bool no_outline = false, alpha = false, trajectory = false, arrow = false, native_kernels = false, fixed_view = false;
 };
 
 // --obj-units: metres (Blender's and most tools' unit) from the clip's guessed units, or the clip's own.
@@ -87,7 +86,8 @@ SceneSpec scene_of(const RenderCommand& cmd) {
   if (cmd.alpha) s.image.alpha = true;
   if (cmd.native_kernels) s.image.native_kernels = true;
   if (cmd.fixed_view) {
-    if (s.camera.eye) throw InputError("render: --fixed-view is for the automatic camera; the scene's camera is fixed already");
+    if (s.camera.eye)
+      throw InputError("render: --fixed-view is for the automatic camera; the scene's camera is fixed already");
     s.camera.best_view = false;  // a style that does not search the view refuses it (style_plan.h)
   }
   if (!cmd.rig_mesh.empty() || !cmd.rig_map.empty()) {
@@ -141,10 +141,11 @@ void run_render(RenderCommand& cmd) {
               r.report.total_overlap, seconds);
   if (r.views && r.views->chosen != 0) {
     const ViewTrial& v = r.views->trials[static_cast<size_t>(r.views->chosen)];
-    std::printf("  view: azimuth %+.0f, elevation %.0f degrees, %s: overlap %.2f against %.2f seen from the side (%zu views "
-                "tried; --fixed-view keeps the side view)\n",
-                v.azimuth, v.elevation, v.orthographic ? "orthographic" : "perspective", v.overlap,
-                r.views->trials[0].overlap, r.views->trials.size());
+    std::printf(
+        "  view: azimuth %+.0f, elevation %.0f degrees, %s: overlap %.2f against %.2f seen from the side (%zu views "
+        "tried; --fixed-view keeps the side view)\n",
+        v.azimuth, v.elevation, v.orthographic ? "orthographic" : "perspective", v.overlap, r.views->trials[0].overlap,
+        r.views->trials.size());
   }
   if (r.choice) std::printf("  %s %s\n", style_name(r.plan.style), r.choice->why().c_str());
 }
@@ -197,8 +198,9 @@ void add_render_command(CLI::App& app) {
   cmd->add_option("--rig-map", state->rig_map, "The joint map binding --mesh (e.g. scenes/rigs/makehuman_cmu.json)");
   cmd->add_flag("--no-outline", state->no_outline, "No ink lines");
   cmd->add_flag("--alpha", state->alpha, "PNG with a transparent background");
-  cmd->add_flag("--fixed-view", state->fixed_view,
-                "Keep the automatic view (perpendicular to the motion) instead of the best of the views tried around it");
+  cmd->add_flag(
+      "--fixed-view", state->fixed_view,
+      "Keep the automatic view (perpendicular to the motion) instead of the best of the views tried around it");
   cmd->add_flag("--native-kernels", state->native_kernels,
                 "Embree's widest kernels for this CPU: faster, but the bytes may differ a little from another CPU's");
   cmd->add_option("--asf", state->asf, "Skeleton (.asf) for an .amc clip, if not found beside it");

@@ -28,7 +28,8 @@ int side_of(const std::string& name) {
   const char a = name[0], b = name[1];
   if (name.rfind("Left", 0) == 0 || (a == 'L' && std::isupper(static_cast<unsigned char>(b))) || (a == 'l' && b != 'o'))
     return 1;
-  if (name.rfind("Right", 0) == 0 || (a == 'R' && std::isupper(static_cast<unsigned char>(b))) || (a == 'r' && b != 'o'))
+  if (name.rfind("Right", 0) == 0 || (a == 'R' && std::isupper(static_cast<unsigned char>(b))) ||
+      (a == 'r' && b != 'o'))
     return 2;
   return 0;
 }
@@ -43,7 +44,8 @@ int head_of(const Skeleton& skeleton, const std::vector<int>& sides) {
   int head = -1;
   for (int j = 0; j < skeleton.joint_count(); ++j) {
     if (parent[static_cast<size_t>(j)] || sides[static_cast<size_t>(j)] != 0 || skeleton.parents[j] < 0) continue;
-    if (head < 0 || rest.positions[static_cast<size_t>(j)].y() > rest.positions[static_cast<size_t>(head)].y()) head = j;
+    if (head < 0 || rest.positions[static_cast<size_t>(j)].y() > rest.positions[static_cast<size_t>(head)].y())
+      head = j;
   }
   return head;
 }

@@ -21,7 +21,8 @@ using namespace figure;
 constexpr double kSideColours[3][3] = {
     {kInk, kInk, kInk}, {27 / 255.0, 158 / 255.0, 119 / 255.0}, {117 / 255.0, 112 / 255.0, 179 / 255.0}};
 constexpr double kHeadRadius = 0.06;  // of the tallest pose
-constexpr const char* kLegend = "teal: left \xc2\xb7 purple: right";  // the spine's ink and the head's disc say themselves
+constexpr const char* kLegend =
+    "teal: left \xc2\xb7 purple: right";  // the spine's ink and the head's disc say themselves
 
 // s centred on x, its ink's vertical middle at y.
 void centred_text(cairo_t* cr, const std::string& s, double x, double y) {

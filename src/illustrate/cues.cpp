@@ -144,8 +144,7 @@ std::vector<PageMark> path_marks(const std::vector<Eigen::Vector3f>& path, float
   const double radius = std::max(5.0, rect.height / 36.0);
   if (!style.start_label.empty() && !line.empty())
     marks.push_back(marker(line.front(), radius, style.colour, style.start_label, rect));
-  if (!style.end_label.empty() && end)
-    marks.push_back(marker(*end, radius, style.end_colour, style.end_label, rect));
+  if (!style.end_label.empty() && end) marks.push_back(marker(*end, radius, style.end_colour, style.end_label, rect));
   return marks;
 }
 

@@ -34,8 +34,9 @@ struct Probe {
 };
 
 PictureSettings probe_settings(const StylePlan& plan) {
-  return {kProbeWidth, std::max(8, static_cast<int>(std::lround(static_cast<double>(plan.height) * kProbeWidth / plan.width))),
-          1, false};
+  return {kProbeWidth,
+          std::max(8, static_cast<int>(std::lround(static_cast<double>(plan.height) * kProbeWidth / plan.width))), 1,
+          false};
 }
 
 Probe probe_pass(const StyleInputs& in, const Clip& clip, const std::vector<KeyPose>& poses, const StrobeLook& look,
@@ -58,13 +59,13 @@ std::vector<PoseDecision> compose(const Probe& p, int candidates, int requested,
 // centres (x) against their frames is not negative.
 bool in_time_order(const Probe& p, const std::vector<KeyPose>& poses) {
   std::vector<double> sum(poses.size(), 0.0);
-  std::vector<long> count(poses.size(), 0);
+  std::vector<double> count(poses.size(), 0.0);  // pixels
   for (size_t i = 0; i < p.masks.size(); ++i)
     for (std::uint64_t bits = p.masks[i]; bits != 0; bits &= bits - 1) {
       const size_t k = static_cast<size_t>(std::countr_zero(bits));
       if (k >= poses.size()) continue;
       sum[k] += static_cast<double>(i % static_cast<size_t>(p.frame.width)) + 0.5;
-      ++count[k];
+      count[k] += 1.0;
     }
   double f_mean = 0.0, x_mean = 0.0, n = 0.0;
   for (size_t k = 0; k < poses.size(); ++k)
@@ -237,8 +238,8 @@ OnePicture render_one_picture(const StyleInputs& in, const Clip& clip, const Sty
     Expansion e = expand(p, candidates, 0.0, kLayoutGap, &layout);
     setup.shifts = std::move(e.shifts);
     if (plan.fit_height) {  // a wide row of poses gets a wide picture, not small figures
-      height = std::clamp(static_cast<int>(std::lround(plan.width / (e.aspect * kFitMargin))), plan.width / 4,
-                          plan.height);
+      height =
+          std::clamp(static_cast<int>(std::lround(plan.width / (e.aspect * kFitMargin))), plan.width / 4, plan.height);
       in.tally.expect(static_cast<std::int64_t>(plan.width) * height);
     }
     out.layout = layout;

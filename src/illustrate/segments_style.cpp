@@ -60,8 +60,8 @@ StyleResult render_segments(const StyleInputs& in, const Clip& clip, const Style
   for (int s = 0; s < count; ++s) {
     const ClipSegment& seg = out.segments[static_cast<size_t>(s)];
     layout.panels[static_cast<size_t>(s)].caption = (count > 1 ? std::to_string(s + 1) + ": " : std::string()) +
-                                                     seconds(seg.first * dt) + "\u2013" + seconds((seg.last + 1) * dt) +
-                                                     " s";
+                                                    seconds(seg.first * dt) + "\u2013" + seconds((seg.last + 1) * dt) +
+                                                    " s";
   }
   if (count > 1) layout.panels.back().caption = "the path from above";
   const PagePlacement placement = place_page(layout, plan.width, plan.height);

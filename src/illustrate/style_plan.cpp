@@ -71,8 +71,8 @@ StylePlan plan_style(const SceneSpec& s) {
   p.composition.opaque_overlap = s.opaque_overlap.value_or(p.composition.opaque_overlap);
   p.composition.hide_limit = s.hide_limit.value_or(p.composition.hide_limit);
   p.composition.extra_poses = style_uses(s.style, StyleSetting::kExtraPoses) ? s.extra_poses.value_or(4) : 0;
-  p.probe = s.style == Style::kAuto || s.style == Style::kStrobe || s.style == Style::kExpanded || s.style == Style::kThumbnail ||
-            s.style == Style::kSegments;
+  p.probe = s.style == Style::kAuto || s.style == Style::kStrobe || s.style == Style::kExpanded ||
+            s.style == Style::kThumbnail || s.style == Style::kSegments;
   p.max_segments = s.max_segments.value_or(4);
 
   const int side = int_limit(Limit::kImageSide);

@@ -360,8 +360,8 @@ void refuse_a_mesh_off_its_points(const TriangleMesh& mesh, const Skeleton& skel
     if (nearest > near) far.push_back(skeleton.names[static_cast<size_t>(j)]);
   }
   if (!far.empty())
-    throw InputError("the mesh does not fit the joint map " + map_file + ": " +
-                     std::to_string(far.size()) + " of the " + counted(skeleton.joint_count(), "joint") +
+    throw InputError("the mesh does not fit the joint map " + map_file + ": " + std::to_string(far.size()) +
+                     " of the " + counted(skeleton.joint_count(), "joint") +
                      " have no vertex near their reference points (within a tenth of the figure): " +
                      name_list(far, 6) + "; is it the mesh the map was written for?");
 }

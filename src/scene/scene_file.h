@@ -95,9 +95,9 @@ struct RigSpec {
 
 struct CameraSpec {
   bool orthographic = false;
-  double fov = 28.0;        // degrees
-  double elevation = 12.0;  // degrees
-  double azimuth = 0.0;     // degrees about up from the automatic view (framing.h)
+  double fov = 28.0;              // degrees
+  double elevation = 12.0;        // degrees
+  double azimuth = 0.0;           // degrees about up from the automatic view (framing.h)
   std::optional<bool> best_view;  // unset: on; the styles that search views around it (best_view.h)
   double margin = 0.06;
   std::optional<Eigen::Vector3d> eye, target;  // both or neither

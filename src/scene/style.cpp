@@ -6,9 +6,9 @@ namespace synopsis {
 
 namespace {
 
-constexpr std::array<Style, 9> kStyles = {Style::kAuto,  Style::kStrobe, Style::kPlain,
+constexpr std::array<Style, 9> kStyles = {Style::kAuto,     Style::kStrobe,    Style::kPlain,
                                           Style::kExpanded, Style::kThumbnail, Style::kStrip,
-                                          Style::kRows,  Style::kPanels, Style::kSegments};
+                                          Style::kRows,     Style::kPanels,    Style::kSegments};
 
 }  // namespace
 

@@ -150,7 +150,7 @@ std::vector<Flag> flags() {
       {"fixed-view", "--fixed-view",
        [](const std::string& s) {
          return s == "auto" || s == "strobe" || s == "plain" || s == "thumbnail" ? Verdict::kHonoured
-                                                                                : Verdict::kRefused;
+                                                                                 : Verdict::kRefused;
        },
        [](const Rendered& plain, const Rendered& with, const std::string&) {
          EXPECT_EQ(report_of(plain)["views"].size(), 12u) << "views tried without the flag";
@@ -204,12 +204,11 @@ TEST(Requests, Segments) { walk_style("segments"); }
 // a frame outside the clip, more priors than the style shows poses, a method without priors.
 TEST(Requests, PriorsThatCannotBeMetAreRefused) {
   const std::map<std::string, std::string> too_many = {
-      {"auto", "--poses 2 --prior 61,121,181"},     {"strobe", "--poses 2 --prior 61,121,181"},
-      {"plain", "--poses 2 --prior 61,121,181"},
-      {"expanded", "--poses 2 --prior 61,121,181"}, {"thumbnail", "--poses 1 --prior 61,121"},
-      {"strip", "--poses 2 --prior 61,121,181"},    {"rows", "--rows 1 2 --prior 61,121,181"},
-      {"panels", "--prior 61,121,181,241,301"},   // grid-2x2: 4 panels
-      {"segments", "--poses 1 --prior 61,121"}};  // both in the first part
+      {"auto", "--poses 2 --prior 61,121,181"},  {"strobe", "--poses 2 --prior 61,121,181"},
+      {"plain", "--poses 2 --prior 61,121,181"}, {"expanded", "--poses 2 --prior 61,121,181"},
+      {"thumbnail", "--poses 1 --prior 61,121"}, {"strip", "--poses 2 --prior 61,121,181"},
+      {"rows", "--rows 1 2 --prior 61,121,181"}, {"panels", "--prior 61,121,181,241,301"},  // grid-2x2: 4 panels
+      {"segments", "--poses 1 --prior 61,121"}};                                            // both in the first part
   for (const std::string& style : kStyles) {
     SCOPED_TRACE(style);
     for (const std::string& args :

@@ -21,8 +21,7 @@ const PageMark& first_line(const std::vector<PageMark>& marks) {
 
 TEST(OverviewMap, APathTowardsMinusZRunsLeftToRightAcrossTheWidth) {
   const PageRect rect{0, 0, 400, 200};
-  const std::vector<PageMark> marks =
-      overview_marks(line_from({0, 0, 0}, {0, 0, -10}), {0}, rect, 1.0f);
+  const std::vector<PageMark> marks = overview_marks(line_from({0, 0, 0}, {0, 0, -10}), {0}, rect, 1.0f);
   const PageMark& m = first_line(marks);
   ASSERT_GE(m.points.size(), 2u);
   const Eigen::Vector2d d = m.points.back() - m.points.front();

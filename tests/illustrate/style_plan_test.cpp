@@ -31,11 +31,15 @@ TEST(StylePlan, EachStylesOwnSettings) {
     bool probe;
   };
   const Row table[] = {
-      {Style::kAuto, 7, 4, 1280, 720, 16, true},           {Style::kStrobe, 7, 4, 1280, 720, 16, true},
+      {Style::kAuto, 7, 4, 1280, 720, 16, true},
+      {Style::kStrobe, 7, 4, 1280, 720, 16, true},
       {Style::kPlain, 7, 0, 1280, 720, 16, false},
-      {Style::kExpanded, 7, 0, 1280, 720, 16, true},       {Style::kThumbnail, 3, 0, 320, 180, 8, true},
-      {Style::kStrip, 7, 0, 240 * 7 + 32, 420, 16, false}, {Style::kRows, 7, 0, 200 * 7 + 32, 3 * 300 + 32, 16, false},
-      {Style::kPanels, 4, 0, 1600, 1200, 16, false},       {Style::kSegments, 4, 4, 1600, 900, 16, true},
+      {Style::kExpanded, 7, 0, 1280, 720, 16, true},
+      {Style::kThumbnail, 3, 0, 320, 180, 8, true},
+      {Style::kStrip, 7, 0, 240 * 7 + 32, 420, 16, false},
+      {Style::kRows, 7, 0, 200 * 7 + 32, 3 * 300 + 32, 16, false},
+      {Style::kPanels, 4, 0, 1600, 1200, 16, false},
+      {Style::kSegments, 4, 4, 1600, 900, 16, true},
   };
   for (const Row& row : table) {
     const StylePlan p = plan_style(of(row.style));

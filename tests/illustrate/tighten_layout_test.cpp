@@ -46,7 +46,7 @@ TEST(TightenLayout, TheLimitLetsPosesShareThatMuchOfTheirSilhouettes) {
 
 TEST(TightenLayout, AThinPoseNeverPassesTheCentreOfTheOneBefore) {
   Canvas c;
-  c.fill(0, 0, 10, 0, 2);  // a wide low bar, centre x = 5
+  c.fill(0, 0, 10, 0, 2);    // a wide low bar, centre x = 5
   c.fill(1, 20, 21, 5, 10);  // a thin post below its height: it could slide all the way past
   const std::vector<double> x = tighten_layout(c.masks, kW, kH, std::vector<int>{0, 1}, std::vector<double>{0, 0}, 0.0);
   EXPECT_DOUBLE_EQ(x[1], -15.0) << "centre 20.5 - 15 = 5.5, the first step right of 5";

@@ -265,7 +265,7 @@ TEST(ObjMesh, FacesAreCountedBeforeTinyObjLoaderReadsThem) {
   for (int i = 0; i < 300; ++i) vertices += "v " + std::to_string(i) + " " + std::to_string(i * i % 7) + " 0\n";
   const auto face = [](int corners) {
     std::string f = "f";
-    for (int i = 1; i <= corners; ++i) f += " " + std::to_string(i);
+    for (int i = 1; i <= corners; ++i) f.append(" ").append(std::to_string(i));  // not " " + s: GCC 12 -Wrestrict
     return f + "\n";
   };
   EXPECT_EQ(parse_obj_mesh("m.obj", vertices + face(4) + face(255)).triangle_count(), 2 + 253);

@@ -109,9 +109,8 @@ TEST(SceneFile, KeysTheSceneWouldNotUseAreRefused) {
             "scenes/s.json: /style/layout: expected no \"layout\" for the auto style; it is for panels");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"name": "strip", "rows": [1, 2]}})"),
             "scenes/s.json: /style/rows: expected no \"rows\" for the strip style; it is for rows");
-  EXPECT_EQ(
-      error_of(R"({"clip": "a.bvh", "style": {"max_segments": 2}})"),
-      "scenes/s.json: /style/max_segments: expected no \"max_segments\" for the auto style; it is for segments");
+  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"max_segments": 2}})"),
+            "scenes/s.json: /style/max_segments: expected no \"max_segments\" for the auto style; it is for segments");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"name": "thumbnail", "thumbnail_poses": 2}})"),
             "scenes/s.json: /style/thumbnail_poses: expected nothing here: the number of poses is /selection/poses for "
             "every style now");
@@ -151,9 +150,10 @@ TEST(SceneFile, BadScenesNameTheFieldAndWhatWasExpected) {
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "selection": {"method": "best"}})"),
             "scenes/s.json: /selection/method: expected one of "
             "pose|rmds|mds|classical|pca|raw|uniform|simplify|kmedoids|salient, found \"best\"");
-  EXPECT_EQ(error_of(R"({"clip": "a.bvh", "style": {"name": "comic"}})"),
-            "scenes/s.json: /style/name: expected one of auto|strobe|plain|expanded|thumbnail|strip|rows|panels|segments, "
-            "found \"comic\"");
+  EXPECT_EQ(
+      error_of(R"({"clip": "a.bvh", "style": {"name": "comic"}})"),
+      "scenes/s.json: /style/name: expected one of auto|strobe|plain|expanded|thumbnail|strip|rows|panels|segments, "
+      "found \"comic\"");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "rig": {"kind": "obj"}})"),
             "scenes/s.json: /rig/mesh: expected the character's OBJ file (a path) for \"kind\": \"obj\"");
   EXPECT_EQ(error_of(R"({"clip": "a.bvh", "rig": {"kind": "obj", "mesh": "b.obj"}})"),
