@@ -79,11 +79,9 @@ class StopOnSignals {
 SceneSpec base_scene(const BatchCommand& cmd) {
   SceneSpec s;
   s.style = *find_style(cmd.style);
-  if (cmd.width.has_value() != cmd.height.has_value()) throw InputError("batch: --width and --height go together");
-  if (cmd.width) {
-    s.image.width = *cmd.width;
-    s.image.height = *cmd.height;
-  }
+  // One side alone keeps the style's proportions, as in render.
+  if (cmd.width) s.image.width = *cmd.width;
+  if (cmd.height) s.image.height = *cmd.height;
   if (cmd.spp) s.image.spp = *cmd.spp;
   if (cmd.seed) s.image.seed = *cmd.seed;
   if (cmd.poses) s.selection.poses = *cmd.poses;
@@ -153,9 +151,9 @@ void add_batch_command(CLI::App& app) {
   cmd->add_flag("--force", state->force, "Render every clip, even those whose picture is up to date");
   cmd->add_flag("--native-kernels", state->native_kernels,
                 "Embree's widest kernels for this CPU: faster, but the bytes may differ a little from another CPU's");
-  cmd->add_option("--width", state->width, "Picture width in pixels (with --height)")
+  cmd->add_option("--width", state->width, "Picture width in pixels (alone: the style's proportions)")
       ->check(up_to_limit(8, Limit::kImageSide));
-  cmd->add_option("--height", state->height, "Picture height in pixels (with --width)")
+  cmd->add_option("--height", state->height, "Picture height in pixels (alone: the style's proportions)")
       ->check(up_to_limit(8, Limit::kImageSide));
   cmd->add_option("--spp", state->spp, "Samples per pixel")->check(up_to_limit(1, Limit::kSpp));
   cmd->add_option("--poses", state->poses,

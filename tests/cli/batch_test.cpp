@@ -271,6 +271,18 @@ TEST(Batch, HasHelpAndVersion) {
   EXPECT_EQ(run("batch --version").out, "synopsis " SYNOPSIS_VERSION "\n");
 }
 
+TEST(Batch, OneSideAloneKeepsTheStylesProportions) {
+  const fs::path dir = testing::scratch_dir("batch_one_side");
+  fs::create_directories(dir / "lib");
+  fs::copy_file(testing::test_mocap("cmu_02_01_walk.bvh"), dir / "lib" / "walk.bvh");
+  const Result r = run("batch " + (dir / "lib").string() + " -o " + (dir / "o").string() + " --width 160 --spp 1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto in = OIIO::ImageInput::open((dir / "o" / "walk.png").string());
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().width, 160);
+  EXPECT_EQ(in->spec().height, 90) << "the thumbnail's 16:9";
+}
+
 TEST(Batch, BadArgumentsExitTwoWithOneLine) {
   const fs::path dir = testing::scratch_dir("batch_bad");
   fs::create_directories(dir / "empty");
@@ -280,7 +292,7 @@ TEST(Batch, BadArgumentsExitTwoWithOneLine) {
                                  "batch " + lib + " -o " + (dir / "o").string() + " --shard 3/2",
                                  "batch " + lib + " -o " + (dir / "o").string() + " --shard x",
                                  "batch " + lib + " -o " + (dir / "o").string() + " --shard 1/2/3",
-                                 "batch " + lib + " -o " + (dir / "o").string() + " --width 64",
+                                 "batch " + lib + " -o " + (dir / "o").string() + " --width 4",
                                  "batch " + lib + " -o " + (dir / "o").string() + " --jobs 0",
                                  "batch " + lib + " -o " + (dir / "o").string() + " --style poster", "batch " + lib,
                                  "batch " + (dir / "missing").string() + " -o " + (dir / "o").string(),
