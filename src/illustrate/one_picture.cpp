@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <bit>
 #include <cmath>
 
 #include "illustrate/best_view.h"
@@ -58,32 +57,22 @@ std::vector<PoseDecision> compose(const Probe& p, int candidates, int requested,
 // Whether time reads left to right: the least-squares slope of the first `poses` silhouettes'
 // centres (x) against their frames is not negative.
 bool in_time_order(const Probe& p, const std::vector<KeyPose>& poses) {
-  std::vector<double> sum(poses.size(), 0.0);
-  std::vector<double> count(poses.size(), 0.0);  // pixels
-  for (size_t i = 0; i < p.masks.size(); ++i)
-    for (std::uint64_t bits = p.masks[i]; bits != 0; bits &= bits - 1) {
-      const size_t k = static_cast<size_t>(std::countr_zero(bits));
-      if (k >= poses.size()) continue;
-      sum[k] += static_cast<double>(i % static_cast<size_t>(p.frame.width)) + 0.5;
-      count[k] += 1.0;
-    }
-  double f_mean = 0.0, x_mean = 0.0, n = 0.0;
+  std::vector<std::pair<double, double>> seen;  // (frame, silhouette centre x)
   for (size_t k = 0; k < poses.size(); ++k)
-    if (count[k] > 0) f_mean += poses[k].frame, x_mean += sum[k] / count[k], n += 1.0;
-  if (n < 2.0) return true;
-  f_mean /= n, x_mean /= n;
+    if (const auto e = ellipse_of(p.masks, p.frame.width, p.frame.height, static_cast<int>(k)))
+      seen.emplace_back(poses[k].frame, e->centre.x());
+  if (seen.size() < 2) return true;
+  double f_mean = 0.0, x_mean = 0.0;
+  for (const auto& [f, x] : seen) f_mean += f, x_mean += x;
+  f_mean /= static_cast<double>(seen.size()), x_mean /= static_cast<double>(seen.size());
   double slope = 0.0;
-  for (size_t k = 0; k < poses.size(); ++k)
-    if (count[k] > 0) slope += (poses[k].frame - f_mean) * (sum[k] / count[k] - x_mean);
+  for (const auto& [f, x] : seen) slope += (f - f_mean) * (x - x_mean);
   return slope >= 0.0;
 }
 
 // How much the first `poses` candidates would hide each other, all drawn where they stand.
 double overlap_of(const Probe& p, int poses) {
-  const std::uint64_t keep = poses >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << poses) - 1;
-  std::vector<std::uint64_t> masks(p.masks.size());
-  std::transform(p.masks.begin(), p.masks.end(), masks.begin(), [&](std::uint64_t m) { return m & keep; });
-  return measure_overlap(masks, p.frame.width, p.frame.height, poses).total;
+  return measure_overlap(pose_masks(p.frame, poses), p.frame.width, p.frame.height, poses).total;
 }
 
 struct Expansion {
@@ -96,9 +85,7 @@ struct Expansion {
 // kept free between them).
 Expansion expand(const Probe& p, const std::vector<KeyPose>& poses, double limit, int gap,
                  ExpandedLayoutReport* report) {
-  std::vector<size_t> by_time(poses.size());
-  for (size_t i = 0; i < by_time.size(); ++i) by_time[i] = i;
-  std::stable_sort(by_time.begin(), by_time.end(), [&](size_t a, size_t b) { return poses[a].frame < poses[b].frame; });
+  const std::vector<size_t> by_time = time_order(poses);
   std::vector<PoseEllipse> ellipses;
   std::vector<size_t> placed;  // rank index of each ellipse, in time order
   for (size_t i : by_time)
@@ -273,10 +260,7 @@ std::vector<PageMark> pose_cues(const Clip& clip, const PanelResult& panel, cons
   const StrobeScene& s = panel.scene;
   const std::span<const TriangleMesh> meshes(s.meshes.data(), s.poses.size());
   const float floor = s.world.floor.height;
-  std::vector<size_t> by_time(s.poses.size());
-  for (size_t i = 0; i < by_time.size(); ++i) by_time[i] = i;
-  std::stable_sort(by_time.begin(), by_time.end(),
-                   [&](size_t a, size_t b) { return s.poses[a].frame < s.poses[b].frame; });
+  const std::vector<size_t> by_time = time_order(s.poses);
   PathStyle style;
   style.line = request.trajectory;
   style.arrow = request.arrow;

@@ -122,11 +122,7 @@ StyleResult render_segments(const StyleInputs& in, const Clip& clip, const Style
       style.end_label = std::to_string(s + 2);
       style.end_colour = segment_colour(s + 1);
     }
-    std::vector<size_t> by_time(shown.poses.size());
-    for (size_t i = 0; i < by_time.size(); ++i) by_time[i] = i;
-    std::stable_sort(by_time.begin(), by_time.end(),
-                     [&](size_t a, size_t b) { return shown.poses[a].frame < shown.poses[b].frame; });
-    for (const size_t i : by_time)
+    for (const size_t i : time_order(shown.poses))
       style.dots.push_back(full[static_cast<size_t>(shown.poses[i].frame)] +
                            (shown.shifts.empty() ? Eigen::Vector3f::Zero() : shown.shifts[i]));
     if (!shown.shifts.empty()) path = style.dots;  // laid out: the path runs through where they stand

@@ -213,6 +213,13 @@ RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses
   return r;
 }
 
+std::vector<size_t> time_order(const std::vector<KeyPose>& poses) {
+  std::vector<size_t> order(poses.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return poses[a].frame < poses[b].frame; });
+  return order;
+}
+
 std::vector<std::uint64_t> pose_masks(const Frame& frame, int poses) {
   SYNOPSIS_CHECK(poses >= 0 && poses <= kMaxInstances);
   const std::uint64_t keep = poses >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << poses) - 1;

@@ -146,4 +146,7 @@ RenderedStrobe render_strobe(const Clip& clip, const std::vector<KeyPose>& poses
 // The frame's instance mask with only the poses' bits (instances 0..poses-1; props dropped).
 std::vector<std::uint64_t> pose_masks(const Frame& frame, int poses);
 
+// The indices of `poses` in time order (by frame; ties keep their order).
+std::vector<size_t> time_order(const std::vector<KeyPose>& poses);
+
 }  // namespace synopsis
