@@ -1,9 +1,8 @@
 // Any humanoid hierarchy renders as one body standing on its floor: the real clips of other
 // conventions (tests/data/mocap-other) and hand-built skeletons for the cases they lack.
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
+#include <gtest/gtest.h>
 #include <limits>
 #include <string>
 #include <vector>
@@ -89,7 +88,7 @@ void expect_one_upright_grounded_body(const Clip& clip) {
   const Silhouette s = silhouette(r.frame, frame);
   ASSERT_GT(s.pixels, 2000);
   std::string sizes;
-  for (int n : s.sizes) sizes += " " + std::to_string(n);
+  for (int n : s.sizes) sizes.append(" ").append(std::to_string(n));  // not " " + s: GCC 12 -Wrestrict
   EXPECT_EQ(s.pieces, 1) << "the body falls apart into pieces of" << sizes << " pixels";
   EXPECT_GT(s.bottom - s.top, s.right - s.left) << "a standing body is taller than wide";
 
@@ -120,8 +119,7 @@ TEST_P(OtherConventions, RenderAsOneUprightBodyOnItsShadow) {
 INSTANTIATE_TEST_SUITE_P(AnySkeleton, OtherConventions,
                          ::testing::Values("animdrawings_fair_forward_jump_zup.bvh",
                                            "animdrawings_rokoko_video_dance_kicks.bvh",
-                                           "makehuman_zombie_walk_zup_root.bvh",
-                                           "optitrack_arena_boxing_knockdown.bvh",
+                                           "makehuman_zombie_walk_zup_root.bvh", "optitrack_arena_boxing_knockdown.bvh",
                                            "perception_neuron_turn_6ch_all_joints.bvh",
                                            "pymo_figure8_walk_inches.bvh"));
 
@@ -138,7 +136,9 @@ TEST(AnySkeleton, ZeroLengthLinksAndFingersAtOneJoint) {
   expect_one_upright_grounded_body(hand_built({.zero_length_links = true, .fingers = true}));
 }
 
-TEST(AnySkeleton, HelperJointsAtEveryLimbBone) { expect_one_upright_grounded_body(hand_built({.helper_joints = true})); }
+TEST(AnySkeleton, HelperJointsAtEveryLimbBone) {
+  expect_one_upright_grounded_body(hand_built({.helper_joints = true}));
+}
 
 TEST(AnySkeleton, ARootAboveTheHips) { expect_one_upright_grounded_body(hand_built({.root_above_hips = true})); }
 

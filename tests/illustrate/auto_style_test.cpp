@@ -102,7 +102,9 @@ TEST(AutoStyle, ExtraPosesLookLikeTheLaterRanksTheyAre) {
     }
   EXPECT_GT(extras, 0) << "the strobe found free space for some";
   for (const PoseDecision& d : r.decisions)
-    if (d.candidate >= 7) EXPECT_NE(d.state, PoseState::kOpaque);
+    if (d.candidate >= 7) {
+      EXPECT_NE(d.state, PoseState::kOpaque);
+    }
 }
 
 }  // namespace
