@@ -151,13 +151,12 @@ BestViewReport try_views(const StyleInputs& in, const Clip& clip, const std::vec
   setup.props = in.props;
   Probe p;
   p.scene = build_strobe(clip, poses, in.rig, look, settings, in.materials, std::move(setup));
-  const std::span<const TriangleMesh> posed(p.scene.meshes.data(), poses.size());
-  const std::vector<TriangleMesh> framed(posed.begin(), posed.end());
   const float aspect = static_cast<float>(settings.width) / static_cast<float>(settings.height);
   Renderer renderer;
   BestViewReport report;
   for (const CameraSpec& camera : cameras) {
-    const Camera view = frame_motion(strobe_framing(clip, poses, framed, camera, aspect)).camera;
+    // Framed as build_strobe frames its automatic camera: every mesh, props included.
+    const Camera view = frame_motion(strobe_framing(clip, poses, p.scene.meshes, camera, aspect)).camera;
     p.frame = renderer.render(p.scene.world, view, p.scene.options);
     *stats += p.frame.stats;
     p.masks = pose_masks(p.frame, static_cast<int>(poses.size()));
