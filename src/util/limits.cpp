@@ -18,7 +18,7 @@ struct LimitInfo {
   std::int64_t fallback;
 };
 
-constexpr std::array<LimitInfo, 12> kLimits = {{
+constexpr std::array<LimitInfo, 13> kLimits = {{
     {"SYNOPSIS_MAX_FILE_BYTES", std::int64_t{1} << 30},
     {"SYNOPSIS_MAX_SETTINGS_BYTES", std::int64_t{16} << 20},
     {"SYNOPSIS_MAX_JOINTS", 1024},
@@ -31,6 +31,7 @@ constexpr std::array<LimitInfo, 12> kLimits = {{
     {"SYNOPSIS_MAX_SAMPLES", std::int64_t{1} << 33},
     {"SYNOPSIS_MAX_PANELS", 64},
     {"SYNOPSIS_MAX_SALIENT_FRAMES", 4000},
+    {"SYNOPSIS_MAX_WARP_CELLS", std::int64_t{1} << 25},
 }};
 
 const LimitInfo& info(Limit which) { return kLimits[static_cast<size_t>(which)]; }

@@ -23,10 +23,13 @@
 //   kSamples              SYNOPSIS_MAX_SAMPLES           2^33           pixels x samples of one render
 //   kPanels               SYNOPSIS_MAX_PANELS            64             panels of a page layout
 //   kSalientFrames        SYNOPSIS_MAX_SALIENT_FRAMES    4000           analysis frames of --method salient
+//   kWarpCells            SYNOPSIS_MAX_WARP_CELLS        2^25           frames x frames of a time warp (diff)
 //
 // kSalientFrames bounds the Salient Poses baseline (selection/salient.h), whose error table takes
 // N^3 / 6 steps and about 10 N^2 bytes: 4000 analysis frames (2 min 13 s of motion at the default
 // 30 fps) take 3-5 s of a 2-core machine and 160 MB, and each doubling of N costs 8x the time.
+// kWarpCells bounds the time warp of `synopsis diff` (pipeline/time_warp.h), one float a cell:
+// 2^25 cells are 128 MB, two clips of 3 min 13 s each at the default 30 analysis frames a second.
 #pragma once
 
 #include <cstdint>
@@ -46,7 +49,8 @@ enum class Limit {
   kSpp,
   kSamples,
   kPanels,
-  kSalientFrames
+  kSalientFrames,
+  kWarpCells
 };
 
 // The limit in force: the default, or the environment's value. Throws InputError for a malformed

@@ -19,6 +19,7 @@ TEST(Limits, DefaultsAreWhatTheHeaderPromises) {
   EXPECT_EQ(limit(Limit::kSamples), std::int64_t{1} << 33);
   EXPECT_EQ(limit(Limit::kPanels), 64);
   EXPECT_EQ(limit(Limit::kSalientFrames), 4000);
+  EXPECT_EQ(limit(Limit::kWarpCells), std::int64_t{1} << 25);
 }
 
 TEST(Limits, MessagesNameTheVariable) {
