@@ -14,6 +14,7 @@ void add_select_command(CLI::App& app);
 void add_eval_command(CLI::App& app);
 void add_render_command(CLI::App& app);
 void add_batch_command(CLI::App& app);
+void add_diff_command(CLI::App& app);
 
 // Thrown by a command that has finished and already said what went wrong (batch: some clips
 // failed, each reported): main exits with `code` and prints nothing more.

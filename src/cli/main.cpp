@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   synopsis::cli::add_eval_command(app);
   synopsis::cli::add_render_command(app);
   synopsis::cli::add_batch_command(app);
+  synopsis::cli::add_diff_command(app);
   for (CLI::App* sub : app.get_subcommands({})) sub->set_version_flag("--version", "synopsis " SYNOPSIS_VERSION);
 
   try {
