@@ -48,6 +48,41 @@ StrobeReport page_report(const Page& page, const std::vector<PanelResult>& panel
   return r;
 }
 
+// Everything after the clip: `r` holds the scene, its plan and the clip.
+void render_loaded(RenderJobResult& r, const AspectOptions& aspects, const JobProgress& progress) {
+  const SceneSpec& spec = r.scene;
+  const MaterialLibrary materials = spec.materials.empty() ? default_materials() : read_material_file(spec.materials);
+  const std::vector<TriangleMesh> props = load_props(spec);
+  r.rig = std::make_unique<Rig>(spec.rig.kind == RigSpec::Kind::kObj
+                                    ? bind_obj_mesh(spec.rig.mesh, r.clip.skeleton, {spec.rig.map})
+                                    : make_mannequin(r.clip.skeleton));
+  PixelTally tally(progress);
+  const StyleInputs in{*r.rig, materials, props, tally};
+  const StyleRequest request = style_request(spec, aspects);
+  StyleResult out;
+  switch (r.plan.style) {
+    case Style::kStrip:
+    case Style::kRows:
+    case Style::kPanels: out = render_pose_panels(in, r.clip, request, r.plan); break;
+    case Style::kSegments: out = render_segments(in, r.clip, request, r.plan); break;
+    case Style::kAuto:
+    case Style::kStrobe:
+    case Style::kPlain:
+    case Style::kExpanded:
+    case Style::kThumbnail: out = render_picture_page(in, r.clip, request, r.plan); break;
+  }
+  r.key_poses = std::move(out.key_poses);
+  r.decisions = std::move(out.decisions);
+  r.layout = out.layout;
+  r.choice = out.choice;
+  r.views = std::move(out.views);
+  r.segments = std::move(out.segments);
+  r.panels = std::move(out.panels);
+  r.page = std::move(out.page);
+  r.stats = out.stats;
+  r.report = page_report(r.page, r.panels);
+}
+
 }  // namespace
 
 KeyPoseOptions key_pose_options(const SceneSpec& scene, const AspectOptions& aspects, int poses) {
@@ -81,36 +116,17 @@ RenderJobResult run_render_job(const SceneSpec& spec, const AspectOptions& aspec
   load.asf_path = spec.asf;
   load.up = up_axis_named(spec.up);
   r.clip = load_clip(spec.clip, load);
-  const MaterialLibrary materials = spec.materials.empty() ? default_materials() : read_material_file(spec.materials);
-  const std::vector<TriangleMesh> props = load_props(spec);
-  r.rig = std::make_unique<Rig>(spec.rig.kind == RigSpec::Kind::kObj
-                                    ? bind_obj_mesh(spec.rig.mesh, r.clip.skeleton, {spec.rig.map})
-                                    : make_mannequin(r.clip.skeleton));
-  PixelTally tally(progress);
-  const StyleInputs in{*r.rig, materials, props, tally};
-  const StyleRequest request = style_request(spec, aspects);
-  StyleResult out;
-  switch (r.plan.style) {
-    case Style::kStrip:
-    case Style::kRows:
-    case Style::kPanels: out = render_pose_panels(in, r.clip, request, r.plan); break;
-    case Style::kSegments: out = render_segments(in, r.clip, request, r.plan); break;
-    case Style::kAuto:
-    case Style::kStrobe:
-    case Style::kPlain:
-    case Style::kExpanded:
-    case Style::kThumbnail: out = render_picture_page(in, r.clip, request, r.plan); break;
-  }
-  r.key_poses = std::move(out.key_poses);
-  r.decisions = std::move(out.decisions);
-  r.layout = out.layout;
-  r.choice = out.choice;
-  r.views = std::move(out.views);
-  r.segments = std::move(out.segments);
-  r.panels = std::move(out.panels);
-  r.page = std::move(out.page);
-  r.stats = out.stats;
-  r.report = page_report(r.page, r.panels);
+  render_loaded(r, aspects, progress);
+  return r;
+}
+
+RenderJobResult run_render_job(const SceneSpec& spec, Clip clip, const AspectOptions& aspects,
+                               const JobProgress& progress) {
+  RenderJobResult r;
+  r.scene = spec;
+  r.plan = plan_style(spec);
+  r.clip = std::move(clip);
+  render_loaded(r, aspects, progress);
   return r;
 }
 

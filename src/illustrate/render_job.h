@@ -108,4 +108,10 @@ using JobProgress = std::function<void(double)>;
 
 RenderJobResult run_render_job(const SceneSpec& scene, const AspectOptions& aspects, const JobProgress& progress = {});
 
+// The same job on a clip already in memory (read by the caller, or motion it computed): the
+// scene's clip, asf, scale and up are not read; the clip's own path names it in titles, reports
+// and messages. The result is the one the loading overload gives for a clip loaded the same way.
+RenderJobResult run_render_job(const SceneSpec& scene, Clip clip, const AspectOptions& aspects,
+                               const JobProgress& progress = {});
+
 }  // namespace synopsis

@@ -41,6 +41,13 @@ void write_frame_exr(const std::filesystem::path& path, const Frame& frame, cons
 }
 
 void write_frame_png(const std::filesystem::path& path, const Frame& frame, const FrameFileOptions& options) {
+  write_png(path, PngImage{frame.width, frame.height, options.alpha ? 4 : 3, png_pixels(frame, options)}, {},
+            options.metadata);
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> png_pixels(const Frame& frame, const FrameFileOptions& options) {
   std::vector<float> rgba = frame.rgba;
   if (!options.alpha) {
     const std::vector<float> flat = flatten(frame, options.background);
@@ -49,11 +56,8 @@ void write_frame_png(const std::filesystem::path& path, const Frame& frame, cons
       rgba[4 * p + 3] = 1.0f;
     }
   }
-  const std::vector<std::uint8_t> pixels = srgb8_from_linear(rgba, options.alpha);
-  write_png(path, PngImage{frame.width, frame.height, options.alpha ? 4 : 3, pixels}, {}, options.metadata);
+  return srgb8_from_linear(rgba, options.alpha);
 }
-
-}  // namespace
 
 bool is_frame_file(const std::filesystem::path& path) {
   const std::string e = extension(path);

@@ -12,7 +12,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <filesystem>
+#include <vector>
 
 #include "render/frame.h"
 #include "render/image_metadata.h"
@@ -29,5 +31,9 @@ struct FrameFileOptions {
 bool is_frame_file(const std::filesystem::path& path);
 
 void write_frame(const std::filesystem::path& path, const Frame& frame, const FrameFileOptions& options);
+
+// The pixels a PNG of `frame` holds, as write_frame encodes them: 8-bit sRGB, 4 bytes a pixel
+// (straight alpha) with options.alpha, else 3 (flattened over options.background).
+std::vector<std::uint8_t> png_pixels(const Frame& frame, const FrameFileOptions& options);
 
 }  // namespace synopsis

@@ -398,6 +398,22 @@ std::string vector_page(const Page& page, const ImageMetadata& metadata, bool pd
   return with_svg_title(with_svg_texts(renumber_svg_surfaces(bytes), page), title);
 }
 
+// A picture that is its one panel, with nothing drawn over it, is written as rendered: an EXR
+// keeps the render's alpha for compositing.
+bool is_bare(const Page& page) {
+  return page.panels.size() == 1 && page.marks.empty() && page.texts.empty() && page.panels[0].border_width <= 0.0 &&
+         page.panels[0].rect.x == 0 && page.panels[0].rect.y == 0 && page.panels[0].frame.width == page.width &&
+         page.panels[0].frame.height == page.height;
+}
+
+FrameFileOptions frame_options(const Page& page, const ImageMetadata& metadata) {
+  FrameFileOptions options;
+  options.background = linear_from_srgb(page.background);
+  options.alpha = page.alpha;
+  options.metadata = metadata;
+  return options;
+}
+
 }  // namespace
 
 Frame compose_page(const Page& page) {
@@ -450,16 +466,8 @@ bool is_page_file(const std::filesystem::path& path) {
 void write_page(const std::filesystem::path& path, const Page& page, const ImageMetadata& metadata) {
   const std::string e = extension(path);
   if (e == ".png" || e == ".exr") {
-    FrameFileOptions options;
-    options.background = linear_from_srgb(page.background);
-    options.alpha = page.alpha;
-    options.metadata = metadata;
-    // A picture that is its one panel, with nothing drawn over it, is written as rendered: no
-    // copy, and an EXR keeps the render's alpha for compositing.
-    const bool bare = page.panels.size() == 1 && page.marks.empty() && page.texts.empty() &&
-                      page.panels[0].border_width <= 0.0 && page.panels[0].rect.x == 0 && page.panels[0].rect.y == 0 &&
-                      page.panels[0].frame.width == page.width && page.panels[0].frame.height == page.height;
-    write_frame(path, bare ? page.panels[0].frame : compose_page(page), options);
+    // A bare page is written from its panel's frame itself: no copy.
+    write_frame(path, is_bare(page) ? page.panels[0].frame : compose_page(page), frame_options(page, metadata));
     return;
   }
   if (e == ".pdf" || e == ".svg") {
@@ -468,6 +476,10 @@ void write_page(const std::filesystem::path& path, const Page& page, const Image
     return;
   }
   throw InputError(path.string() + ": expected an output file ending in .png, .exr, .pdf or .svg");
+}
+
+RasterPage raster_page(const Page& page, const ImageMetadata& metadata) {
+  return {is_bare(page) ? page.panels[0].frame : compose_page(page), frame_options(page, metadata)};
 }
 
 }  // namespace synopsis

@@ -59,6 +59,7 @@
 
 #include <filesystem>
 
+#include "io/frame_file.h"
 #include "render/frame.h"
 #include "render/image_metadata.h"
 #include "render/page.h"
@@ -75,5 +76,15 @@ Frame compose_page(const Page& page);
 bool is_page_file(const std::filesystem::path& path);
 
 void write_page(const std::filesystem::path& path, const Page& page, const ImageMetadata& metadata);
+
+// What write_page writes a PNG or EXR from: the frame (a bare page's one panel as rendered, else
+// compose_page's) and the file options (the page's background and alpha, and `metadata`).
+// png_pixels(frame, options) (frame_file.h) are then the PNG's pixels, for a caller that wants
+// them without a file.
+struct RasterPage {
+  Frame frame;
+  FrameFileOptions options;
+};
+RasterPage raster_page(const Page& page, const ImageMetadata& metadata = {});
 
 }  // namespace synopsis
