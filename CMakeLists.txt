@@ -73,6 +73,25 @@ endforeach()
 
 set(SYNOPSIS_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
+# The Python module (src/python/), on by default where pybind11 is found. Not in the sanitizer
+# and fuzz trees: an instrumented extension would need its runtime preloaded into Python.
+set(SYNOPSIS_PYTHON_DEFAULT OFF)
+if(NOT (SYNOPSIS_SANITIZE OR SYNOPSIS_TSAN OR SYNOPSIS_FUZZ))
+  find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+  if(Python3_FOUND)
+    find_package(pybind11 CONFIG QUIET)
+    set(SYNOPSIS_PYTHON_DEFAULT ${pybind11_FOUND})
+  endif()
+endif()
+option(SYNOPSIS_PYTHON "Build the Python module (pybind11)" ${SYNOPSIS_PYTHON_DEFAULT})
+if(SYNOPSIS_PYTHON)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG REQUIRED)
+  set(SYNOPSIS_PYTHON_INSTALL_DIR "${Python3_SITEARCH}" CACHE PATH
+      "Where cmake --install puts the Python module (default: the interpreter's platlib)")
+endif()
+
 if(SYNOPSIS_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -90,6 +109,9 @@ function(synopsis_stage stage)
   target_compile_options(synopsis_${stage} PRIVATE ${SYNOPSIS_WARNINGS})
   target_compile_definitions(synopsis_${stage} PUBLIC SYNOPSIS_VERSION="${PROJECT_VERSION}")
   target_link_libraries(synopsis_${stage} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  if(SYNOPSIS_PYTHON)
+    set_target_properties(synopsis_${stage} PROPERTIES POSITION_INDEPENDENT_CODE ON)  # linked into the module
+  endif()
   file(GLOB tests CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/${stage}/*_test.cpp)
   if(SYNOPSIS_BUILD_TESTS AND tests)
     add_executable(${stage}_tests ${tests} ${CMAKE_SOURCE_DIR}/tests/test_paths.h ${SYNOPSIS_SANITIZER_SOURCES})
@@ -167,6 +189,33 @@ if(SYNOPSIS_BUILD_TESTS AND EXISTS ${CMAKE_SOURCE_DIR}/tests/cli)
       SYNOPSIS_BINARY="$<TARGET_FILE:synopsis>")
     add_dependencies(cli_tests synopsis)
     gtest_discover_tests(cli_tests WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  endif()
+endif()
+
+# The Python module, a second thin front: build/python/synopsis*.so, importable from there.
+if(SYNOPSIS_PYTHON)
+  file(GLOB SYNOPSIS_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/python/*.cpp)
+  # NO_EXTRAS: no link-time optimisation of a layer that only converts arguments (and no
+  # lto-wrapper warnings in the build).
+  pybind11_add_module(synopsis_module MODULE NO_EXTRAS ${SYNOPSIS_PYTHON_SOURCES})
+  set_target_properties(synopsis_module PROPERTIES OUTPUT_NAME synopsis LIBRARY_OUTPUT_DIRECTORY
+                                                   ${CMAKE_BINARY_DIR}/python)
+  target_compile_options(synopsis_module PRIVATE ${SYNOPSIS_WARNINGS})
+  target_link_libraries(synopsis_module PRIVATE synopsis_illustrate synopsis_io nlohmann_json::nlohmann_json)
+  install(TARGETS synopsis_module LIBRARY DESTINATION ${SYNOPSIS_PYTHON_INSTALL_DIR})
+  if(SYNOPSIS_BUILD_TESTS)
+    execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy, pytest" RESULT_VARIABLE SYNOPSIS_PYTHON_MISSING
+                    OUTPUT_QUIET ERROR_QUIET)
+    if(SYNOPSIS_PYTHON_MISSING)
+      message(WARNING "${Python3_EXECUTABLE} lacks numpy or pytest, so the Python.module test will fail: configure "
+                      "with -DPython3_EXECUTABLE=/usr/bin/python3 (Debian's, with python3-numpy and python3-pytest)")
+    endif()
+    # pytest over tests/python, writing nothing into the source tree (no caches, no bytecode).
+    add_test(NAME Python.module
+             COMMAND ${Python3_EXECUTABLE} -B -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/tests/python
+             WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(Python.module PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${CMAKE_BINARY_DIR}/python;SYNOPSIS_BINARY=$<TARGET_FILE:synopsis>;SYNOPSIS_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
   endif()
 endif()
 
