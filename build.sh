@@ -12,7 +12,8 @@ mode="${1:-build}"
 
 packages=(cmake g++ pkg-config libeigen3-dev libopenimageio-dev openimageio-tools libopenexr-dev
           libembree-dev libtinyobjloader-dev libcli11-dev nlohmann-json3-dev libtbb-dev
-          libcairo2-dev fonts-dejavu-core libgtest-dev libbenchmark-dev)
+          libcairo2-dev fonts-dejavu-core libgtest-dev libbenchmark-dev
+          pybind11-dev python3-dev python3-numpy python3-pytest)
 case "$mode" in sanitize|fuzz|tsan) packages+=(clang libclang-rt-14-dev) ;; esac
 missing=()
 for p in "${packages[@]}"; do
@@ -36,7 +37,8 @@ clang_tree() {
 
 case "$mode" in
   build|test)
-    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+    # The Python module is built for Debian's interpreter, the one apt installs numpy and pytest for.
+    cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null
     cmake --build build -j "$jobs"
     if [ "$mode" = test ]; then ctest --test-dir build --output-on-failure -j "$jobs"; fi
     ;;
@@ -46,8 +48,11 @@ case "$mode" in
     # contract, which the Release run covers, and would double this run's time. The signal tests
     # (Interrupt.*) time a process being killed, and the restart study (RankingStability.Restarts*)
     # repeats one solve many times: the Release run covers both, and under ASan they took 170 s.
+    # The batch runs (Batch.*, BatchRun.*) and the golden pictures (Golden.*) render whole
+    # libraries and pages through code the other renderer tests reach too: 244 s under ASan, so
+    # they run in the Release suite only, which keeps CI well inside its time.
     ctest --test-dir build-sanitize --output-on-failure -j "$jobs" \
-          -E '^(Requests\.|Interrupt\.|RankingStability\.RestartsThatReach)'
+          -E '^(Requests\.|Interrupt\.|RankingStability\.RestartsThatReach|Batch\.|BatchRun\.|Golden\.)'
     ;;
   fuzz)
     clang_tree build-sanitize -DSYNOPSIS_SANITIZE=ON -DSYNOPSIS_FUZZ=ON

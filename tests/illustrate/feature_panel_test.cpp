@@ -54,7 +54,9 @@ TEST(FeaturePanel, ThePageThreeRowsOpensOnRankOne) {
   std::vector<int> frames;
   for (const PoseReport& p : r.report.poses) {
     frames.push_back(p.frame);
-    if (p.panel == 0) EXPECT_EQ(p.rank, 1);
+    if (p.panel == 0) {
+      EXPECT_EQ(p.rank, 1);
+    }
   }
   EXPECT_TRUE(std::is_sorted(frames.begin(), frames.end())) << "the panels still read in time order";
   s.layout = "grid-3x2";
