@@ -46,10 +46,9 @@ std::string text(const char* format, double value) {
 DiffPage render_diff_page(const Clip& a, const Clip& b, const MotionDiff& diff, const StrobeLook& look,
                           const DiffPageOptions& options) {
   SYNOPSIS_CHECK(!diff.poses.empty());
-  std::vector<size_t> order(diff.poses.size());
-  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(),
-                   [&](size_t x, size_t y) { return diff.poses[x].a.frame < diff.poses[y].a.frame; });
+  std::vector<KeyPose> by_rank;
+  for (const PoseDifference& p : diff.poses) by_rank.push_back(p.a);
+  const std::vector<size_t> order = time_order(by_rank);
   std::vector<KeyPose> poses_a, poses_b;
   std::vector<int> frames_a, frames_b;
   for (const size_t i : order) {
@@ -76,6 +75,7 @@ DiffPage render_diff_page(const Clip& a, const Clip& b, const MotionDiff& diff, 
   const PictureSettings picture{width, height, options.spp, options.outline};
 
   DiffPage out;
+  out.images.resize(diff.poses.size());
   Page& page = out.page;
   page.width = kLabel + 2 * kMargin + columns * width + (columns - 1) * kGap;
   page.height = kTitle + 3 * height + 2 * kGap + kCaption + kMargin;
@@ -135,7 +135,6 @@ DiffPage render_diff_page(const Clip& a, const Clip& b, const MotionDiff& diff, 
     out.stats += frame_a.stats;
     out.stats += frame_b.stats;
     out.stats += frame_both.stats;
-    out.images.resize(diff.poses.size());
     out.images[order[static_cast<size_t>(k)]] = image_difference(frame_a, frame_b, look.background);
 
     const int x = kMargin + kLabel + k * (width + kGap);

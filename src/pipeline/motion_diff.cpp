@@ -27,18 +27,19 @@ std::vector<std::pair<int, int>> shared_joints(const Clip& a, const Clip& b) {
   return shared;
 }
 
-// The body pose of the joints in `joints` (skeleton indices, in that order), in metres.
+// The positions aspect's block of a skeleton joint, or -1 where the aspect leaves it out.
+int block_of(const Aspects& aspects, int joint) {
+  const std::vector<FeatureBlock>& blocks = aspects[AspectKind::kPositions].blocks;
+  for (size_t b = 0; b < blocks.size(); ++b)
+    if (blocks[b].joint == joint) return static_cast<int>(b);
+  return -1;
+}
+
+// The body pose of the joints in `joints` (skeleton indices, each analysed), in metres.
 Eigen::MatrixXd shared_body_pose(const Aspects& aspects, const std::vector<int>& joints, double metres) {
-  const Aspect& positions = aspects[AspectKind::kPositions];
-  std::vector<int> block_of_joint;
-  for (const FeatureBlock& b : positions.blocks) {
-    if (b.joint >= static_cast<int>(block_of_joint.size())) block_of_joint.resize(static_cast<size_t>(b.joint) + 1, -1);
-    block_of_joint[static_cast<size_t>(b.joint)] = static_cast<int>(&b - positions.blocks.data());
-  }
   Eigen::MatrixXd out(aspects.body_pose.rows(), 3 * static_cast<Eigen::Index>(joints.size()));
   for (size_t k = 0; k < joints.size(); ++k) {
-    const int j = joints[k];
-    const int b = j < static_cast<int>(block_of_joint.size()) ? block_of_joint[static_cast<size_t>(j)] : -1;
+    const int b = block_of(aspects, joints[k]);
     SYNOPSIS_CHECK(b >= 0);
     out.middleCols(3 * static_cast<Eigen::Index>(k), 3) = metres * aspects.body_pose.middleCols(3 * b, 3);
   }
@@ -48,14 +49,9 @@ Eigen::MatrixXd shared_body_pose(const Aspects& aspects, const std::vector<int>&
 // The joints both clips analyse (the positions aspect may leave some out), as (A index, B index).
 std::vector<std::pair<int, int>> analysed(const std::vector<std::pair<int, int>>& shared, const Aspects& a,
                                           const Aspects& b) {
-  const auto has = [](const Aspects& s, int joint) {
-    for (const FeatureBlock& f : s[AspectKind::kPositions].blocks)
-      if (f.joint == joint) return true;
-    return false;
-  };
   std::vector<std::pair<int, int>> out;
   for (const auto& [ja, jb] : shared)
-    if (has(a, ja) && has(b, jb)) out.emplace_back(ja, jb);
+    if (block_of(a, ja) >= 0 && block_of(b, jb) >= 0) out.emplace_back(ja, jb);
   return out;
 }
 
